@@ -1,0 +1,1 @@
+# bench: benchmark targets (make bench)

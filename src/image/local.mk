@@ -1,0 +1,1 @@
+# image module: add its sources here

@@ -1,0 +1,1 @@
+# lang module: add its sources here

@@ -1,0 +1,1 @@
+# render module: add its sources here

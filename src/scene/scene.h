@@ -1,0 +1,234 @@
+/* scene.h — scene stage: the scene model the parser builds and the renderer
+ * reads.  Everything a scene owns lives in its arena and is freed at once;
+ * pigments, finishes, textures and interiors are shared by pointer (the
+ * parser copies one only when a later modifier changes it).
+ *
+ * Conventions: POV-Ray's left-handed coordinates, y up.  Transforms applied
+ * to a CSG node at parse time are pushed down into its children, so every
+ * primitive carries its complete object->world transform (NULL = identity)
+ * and the renderer never walks transform stacks. */
+#ifndef PT_SCENE_H
+#define PT_SCENE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "math/matrix.h"
+#include "math/vec.h"
+#include "scene/arena.h"
+
+/* ---- rays and hits --------------------------------------------------- */
+
+typedef struct Ray {
+    Vec3 o, d; /* origin, direction (unit length for world rays) */
+} Ray;
+
+struct Object;
+
+/* One intersection.  `t` is the ray parameter in the ray the caller passed
+ * (transforms do not renormalise the direction, so t is the same in object
+ * and world space).  `obj` is the primitive hit; `face` and `u`,`v` are
+ * primitive-private detail for computing the normal of the winning hit. */
+typedef struct Hit {
+    double t;
+    const struct Object *obj;
+    int face;
+    double u, v;
+} Hit;
+
+/* A growable list of hits; starts on the caller's stack buffer. */
+typedef struct HitList {
+    Hit *hits;
+    int n, cap;
+    bool heap; /* hits was malloc'd by hitlist_push */
+} HitList;
+
+void hitlist_init(HitList *l, Hit *buf, int cap);
+/* Append; false only if memory ran out (the hit is dropped). */
+bool hitlist_push(HitList *l, Hit h);
+void hitlist_free(HitList *l);
+
+/* ---- bounding boxes ---------------------------------------------------- */
+
+typedef struct BBox { Vec3 lo, hi; } BBox;
+
+/* A box that contains everything (unbounded objects: plane, inverse). */
+BBox bbox_infinite(void);
+bool bbox_is_infinite(const BBox *b);
+/* World box of an object-space box under transform t (NULL = identity). */
+BBox bbox_transform(const BBox *b, const Transform *t);
+
+/* ---- textures ----------------------------------------------------------- */
+
+typedef enum PigmentKind {
+    PIG_SOLID,   /* colour */
+    PIG_CHECKER  /* sub[0], sub[1] alternate on the unit cube lattice */
+} PigmentKind;
+
+typedef struct Pigment {
+    PigmentKind kind;
+    Colour colour;            /* PIG_SOLID */
+    struct Pigment *sub[2];   /* PIG_CHECKER: the two pigments */
+    const Transform *trans;   /* world -> pattern via trans->inv; NULL = identity */
+} Pigment;
+
+typedef struct Finish {
+    Rgb ambient;        /* default 0.1 */
+    Rgb emission;       /* default 0 */
+    double diffuse;     /* default 0.6 */
+    double brilliance;  /* default 1 */
+    double phong;       /* default 0 */
+    double phong_size;  /* default 40 */
+    double specular;    /* default 0 */
+    double roughness;   /* default 0.05 */
+    Rgb reflection;     /* reflection_max (the plain `reflection` value); default 0 */
+    Rgb reflection_min; /* default = reflection when a single value is given */
+    double reflection_falloff; /* default 1 */
+    bool fresnel;       /* reflection { fresnel } */
+    bool metallic;      /* metallic highlights */
+    double metallic_amount;
+    bool reflect_metallic;
+    bool conserve_energy;
+} Finish;
+
+typedef struct Interior {
+    double ior; /* default 1.0 */
+} Interior;
+
+typedef struct Texture {
+    const Pigment *pigment;
+    const Finish *finish;
+    const Transform *trans; /* applied to pigment lookups; NULL = identity */
+} Texture;
+
+/* Defaults as POV-Ray 3.7 gives them; shared, never modified. */
+extern const Pigment pigment_default;   /* POV-Ray 3.7: solid black */
+extern const Finish finish_default;
+extern const Interior interior_default;
+extern const Texture texture_default;
+
+/* ---- objects ------------------------------------------------------------ */
+
+struct Object;
+
+/* The one object interface.  Each primitive kind and each CSG kind fills a
+ * const ObjectClass.  The ray passed in is already in object space (the
+ * generic layer in object.c applies obj->trans). */
+typedef struct ObjectClass {
+    const char *name;
+    bool csg; /* a Csg node: transforms are pushed into its children */
+    /* Append every intersection with t in (tmin, tmax) to `out`, any order.
+     * Returns the number appended. */
+    int (*intersect)(const struct Object *o, const Ray *r, double tmin,
+                     double tmax, HitList *out);
+    /* Is object-space point p inside (POV-Ray's inside test, used by CSG)? */
+    bool (*inside)(const struct Object *o, Vec3 p);
+    /* Unit-or-not outward normal at object-space point p of hit h. */
+    Vec3 (*normal)(const struct Object *o, Vec3 p, const Hit *h);
+    /* Object-space bounding box (bbox_infinite() if unbounded). */
+    BBox (*bounds)(const struct Object *o);
+} ObjectClass;
+
+enum {
+    OBJ_NO_SHADOW = 1u << 0,
+    OBJ_INVERSE = 1u << 1, /* inside test inverted (CSG `inverse`, difference) */
+    OBJ_HOLLOW = 1u << 2,
+    OBJ_NO_IMAGE = 1u << 3,
+    OBJ_NO_REFLECTION = 1u << 4,
+    OBJ_DOUBLE_ILLUMINATE = 1u << 5
+};
+
+/* Common header of every object; kinds embed it first. */
+typedef struct Object {
+    const ObjectClass *cls;
+    const Transform *trans;    /* object -> world; NULL = identity */
+    const Texture *texture;    /* NULL: inherit / default */
+    const Interior *interior;  /* NULL: default (ior 1) */
+    unsigned flags;
+    BBox wbox;                 /* world bounds, filled by object_prepare() */
+} Object;
+
+/* Primitives (src/shapes/).  Each has a constructor that allocates in the
+ * arena and returns the common header. */
+typedef struct Sphere { Object base; Vec3 centre; double radius; } Sphere;
+typedef struct Plane { Object base; Vec3 normal; double dist; } Plane; /* n.p = dist */
+typedef struct Box { Object base; Vec3 lo, hi; } Box;
+
+/* CSG (src/shapes/csg.c, later issue); children own their transforms. */
+typedef enum CsgKind { CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE, CSG_MERGE } CsgKind;
+typedef struct Csg {
+    Object base;
+    CsgKind kind;
+    Object **children;
+    int n;
+} Csg;
+
+Object *sphere_new(Arena *a, Vec3 centre, double radius);
+Object *plane_new(Arena *a, Vec3 normal, double dist);
+Object *box_new(Arena *a, Vec3 corner1, Vec3 corner2);
+
+/* Generic layer (src/scene/object.c): applies obj->trans around the class
+ * methods.  Ray r is in world space. */
+int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                     HitList *out);
+bool object_inside(const Object *o, Vec3 world_p);
+/* World-space unit normal at the hit (not flipped toward the viewer). */
+Vec3 object_normal(const Hit *h, Vec3 world_p);
+/* Compute o->wbox (call after parsing, before rendering). */
+void object_prepare(Object *o);
+
+/* Apply a transform to an object (parser use): composes into o->trans,
+ * pushing down into CSG children, and transforms the object's texture so
+ * that it stays fixed to the object (copying shared data into arena `a`). */
+void object_transform(Arena *a, Object *o, const Transform *t);
+
+/* ---- lights, camera, globals ------------------------------------------- */
+
+typedef enum LightKind { LIGHT_POINT, LIGHT_SPOT, LIGHT_PARALLEL } LightKind;
+
+typedef struct Light {
+    LightKind kind;
+    Vec3 pos;
+    Rgb colour;
+    bool shadowless;
+    double fade_distance; /* 0 = no fading */
+    double fade_power;    /* default 0 (POV-Ray: no fading unless both set) */
+    Vec3 point_at;        /* spot / parallel */
+} Light;
+
+typedef enum CameraKind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC } CameraKind;
+
+/* The camera after POV-Ray's rules are applied (look_at, angle, sky...):
+ * the ray through normalised screen coords (sx, sy) in [-0.5, 0.5], sy up,
+ * is  d = direction + sx*right + sy*up  from location. */
+typedef struct Camera {
+    CameraKind kind;
+    Vec3 location, direction, up, right;
+} Camera;
+
+typedef struct Globals {
+    double assumed_gamma;  /* 0 = not given */
+    int max_trace_level;   /* default 5 */
+    double adc_bailout;    /* default 1/255 */
+    Rgb ambient_light;     /* default 1 1 1 */
+    double version;        /* #version in force at the end of parse (3.7 default) */
+} Globals;
+
+typedef struct Scene {
+    Arena arena;
+    Object **objects;
+    int n_objects;
+    Light *lights;
+    int n_lights;
+    Camera camera;
+    Globals globals;
+    Colour background;     /* default rgb 0 (POV-Ray 3.7: black, transmit 1 for alpha) */
+} Scene;
+
+Scene *scene_new(void);
+void scene_free(Scene *s);
+/* Append (arena-backed growth). False on out-of-memory. */
+bool scene_add_object(Scene *s, Object *o);
+bool scene_add_light(Scene *s, const Light *l);
+
+#endif /* PT_SCENE_H */

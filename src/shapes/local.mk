@@ -1,0 +1,1 @@
+# shapes module: add its sources here

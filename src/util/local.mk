@@ -1,0 +1,1 @@
+libpovtrace_a_SOURCES += src/util/alloc.c src/util/alloc.h

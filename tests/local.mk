@@ -1,0 +1,7 @@
+# Test fragments, one per owner, so they grow independently.
+include $(srcdir)/tests/unit/local.mk
+include $(srcdir)/tests/lang.mk
+include $(srcdir)/tests/render.mk
+include $(srcdir)/tests/cli.mk
+include $(srcdir)/tests/conformance/local.mk
+include $(srcdir)/tests/cgal/local.mk
