@@ -102,10 +102,17 @@ void pt_scene_free(PtScene *scene);
 int pt_render(PtScene *scene, const PtOptions *opt, float *rgba,
               PtStats *stats, PtError *err);
 
-/* Write a linear float RGBA buffer to an image file, applying the output
- * gamma and the format chosen by opt->format or the file's extension. */
+/* The scene's working gamma (POV-Ray's assumed_gamma as in force for the
+ * scene's #version: 1.0 for a 3.7 scene that does not set it).  The render
+ * buffer holds values in that space. */
+double pt_scene_working_gamma(const PtScene *scene);
+
+/* Write a float RGBA buffer (values in a space of gamma `working_gamma`,
+ * 1.0 = linear) to an image file, encoding with opt->file_gamma (sRGB by
+ * default) in the format chosen by opt->format or the file's extension. */
 int pt_image_write(const char *path, const float *rgba, int width,
-                   int height, const PtOptions *opt, PtError *err);
+                   int height, double working_gamma, const PtOptions *opt,
+                   PtError *err);
 
 /* Convenience: render and write in one call. */
 int pt_render_to_file(PtScene *scene, const PtOptions *opt, const char *path,

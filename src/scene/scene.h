@@ -17,6 +17,10 @@
 #include "math/vec.h"
 #include "scene/arena.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- rays and hits --------------------------------------------------- */
 
 typedef struct Ray {
@@ -231,4 +235,7 @@ void scene_free(Scene *s);
 bool scene_add_object(Scene *s, Object *o);
 bool scene_add_light(Scene *s, const Light *l);
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* PT_SCENE_H */
