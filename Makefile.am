@@ -36,3 +36,10 @@ include $(srcdir)/tests/local.mk
 include $(srcdir)/bench/local.mk
 
 libpovtrace_a_CFLAGS = $(AM_CFLAGS) $(PNG_CFLAGS)
+
+# The tests test.sh runs again under AddressSanitizer: everything but the
+# conformance renders (run once, in the optimised build) and the CGAL check.
+ASAN_TESTS = $(filter-out %.pov %exact_check,$(TESTS))
+print-asan-tests:
+	@echo $(ASAN_TESTS)
+.PHONY: print-asan-tests
