@@ -18,7 +18,8 @@ row "povtrace --version" "$b/povtrace" --version
 row "povtrace 16x16 one sphere" "$b/povtrace" +I"$scene" +O"$tmp/pt.png" $sw
 if command -v povray >/dev/null 2>&1; then
     echo "[Bench]" >"$tmp/pov.ini"
-    POVINI="$tmp/pov.ini" row "povray 16x16 one sphere" povray +I"$scene" +O"$tmp/pov.png" $sw
+    export POVINI="$tmp/pov.ini"
+    row "povray 16x16 one sphere" povray +I"$scene" +O"$tmp/pov.png" $sw
     awk '/^povtrace 16x16/{a=$4} /^povray 16x16/{p=$4} END{if(a>0) printf "whole-process wall ratio povray/povtrace: %.1fx\n", p/a}' "$tmp/res"
 fi
 awk '$0 ~ /^povtrace/ { ms=$(NF-1); kb=$NF; ok = (ms <= 10 && kb <= 15*1024) ? "meets" : "MISSES";
