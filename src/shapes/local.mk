@@ -1,1 +1,3 @@
-# shapes module: add its sources here
+# shapes module: one file per primitive family
+libpovtrace_a_SOURCES += src/shapes/shapes.h src/shapes/sphere.c src/shapes/plane.c \
+	src/shapes/box.c

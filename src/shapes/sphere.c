@@ -1,0 +1,101 @@
+/* sphere.c — shapes stage: the sphere primitive (intersection, inside test,
+ * normal, bounds).
+ *
+ * Intersection solves |o + t d - c|^2 = r^2 for a direction d of any length.
+ * Two sources of cancellation are avoided:
+ *  - the discriminant is formed from the perpendicular distance of the
+ *    centre to the ray line (r^2 - |f|^2, f = l - (l.d/d.d) d), not from
+ *    b^2 - a c, which loses every digit when the sphere is small and far away
+ *    (Haines, Günther, Akenine-Möller, "Precision Improvements for Ray/Sphere
+ *    Intersection", Ray Tracing Gems, 2019, ch. 7);
+ *  - the two roots are q/a and c/q with q = -(b + sign(b) sqrt(disc)), so the
+ *    smaller root is never the difference of two nearly equal numbers
+ *    (Press et al., Numerical Recipes, 3rd ed., §5.6). */
+#include "shapes/shapes.h"
+
+#include "scene/arena.h"
+
+static int sphere_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                            HitList *out)
+{
+    const Sphere *s = (const Sphere *)o;
+    Vec3 l = v3_sub(r->o, s->centre);
+    double a = v3_dot(r->d, r->d);
+    if (!(a > 0.0))
+        return 0;
+    double b = v3_dot(l, r->d);                 /* half the linear coefficient */
+    double c = v3_dot(l, l) - s->radius * s->radius;
+    Vec3 f = v3_madd(l, r->d, -b / a);          /* foot of the perpendicular, relative to c */
+    double rr = s->radius * s->radius;
+    double disc = a * (rr - v3_dot(f, f));      /* = b^2 - a c, without the cancellation */
+    if (disc < 0.0)
+        return 0;
+    double q = -(b + copysign(sqrt(disc), b));
+    double t0, t1;
+    if (q == 0.0) {
+        /* b == 0 and disc == 0: the ray starts at the tangent point. */
+        t0 = t1 = 0.0;
+    } else {
+        t0 = q / a;
+        t1 = c / q;
+    }
+    if (t0 > t1) {
+        double t = t0;
+        t0 = t1;
+        t1 = t;
+    }
+    int n = 0;
+    Hit h = {.obj = o, .face = 0};
+    if (t0 > tmin && t0 < tmax) {
+        h.t = t0;
+        n += hitlist_push(out, h);
+    }
+    if (t1 > tmin && t1 < tmax) {
+        h.t = t1;
+        h.face = 1;
+        n += hitlist_push(out, h);
+    }
+    return n;
+}
+
+static bool sphere_inside(const Object *o, Vec3 p)
+{
+    const Sphere *s = (const Sphere *)o;
+    Vec3 l = v3_sub(p, s->centre);
+    return v3_dot(l, l) < s->radius * s->radius;
+}
+
+static Vec3 sphere_normal(const Object *o, Vec3 p, const Hit *h)
+{
+    (void)h;
+    const Sphere *s = (const Sphere *)o;
+    return v3_sub(p, s->centre);
+}
+
+static BBox sphere_bounds(const Object *o)
+{
+    const Sphere *s = (const Sphere *)o;
+    double r = fabs(s->radius);
+    BBox b = {v3_sub(s->centre, v3(r, r, r)), v3_add(s->centre, v3(r, r, r))};
+    return b;
+}
+
+const ObjectClass sphere_class = {
+    .name = "sphere",
+    .csg = false,
+    .intersect = sphere_intersect,
+    .inside = sphere_inside,
+    .normal = sphere_normal,
+    .bounds = sphere_bounds,
+};
+
+Object *sphere_new(Arena *a, Vec3 centre, double radius)
+{
+    Sphere *s = arena_alloc(a, sizeof *s);
+    if (!s)
+        return NULL;
+    s->base.cls = &sphere_class;
+    s->centre = centre;
+    s->radius = radius;
+    return &s->base;
+}
