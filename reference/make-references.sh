@@ -1,0 +1,41 @@
+#!/bin/sh
+# make-references.sh — reference stage: render every scenes/*.pov (or the
+# scenes named on the command line) with POV-Ray 3.7 into reference/NAME.png,
+# with the switches in reference/SWITCHES plus scenes/NAME.switches.
+#
+# Usage: reference/make-references.sh [scenes/NAME.pov ...]
+# Exit status: 0 if every render succeeded, 1 otherwise.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(dirname "$here")
+povray=${POVRAY:-povray}
+base=$(grep -v '^#' "$here/SWITCHES" | grep -v '^[[:space:]]*$' | head -n 1)
+# Independent of ~/.povray and /etc/povray/3.7/povray.ini.
+POVINI="$here/povray.ini"
+export POVINI
+
+if [ $# -eq 0 ]; then
+    set -- "$top"/scenes/*.pov
+fi
+
+work=$(mktemp -d /tmp/povtrace-ref.XXXXXX) || exit 1
+trap 'rm -rf "$work"' EXIT
+status=0
+for scene in "$@"; do
+    name=$(basename "$scene" .pov)
+    extra=""
+    sw="$(dirname "$scene")/$name.switches"
+    [ -f "$sw" ] && extra=$(grep -v '^#' "$sw" | tr '\n' ' ')
+    cp "$scene" "$work/$name.pov" || { status=1; continue; }
+    # shellcheck disable=SC2086  # word splitting of the switch lists is wanted
+    if (cd "$work" && "$povray" $base $extra +L/usr/share/povray-3.7/include \
+            "+I$name.pov" "+O$name.png" >"$name.log" 2>&1); then
+        cp "$work/$name.png" "$here/$name.png"
+        echo "ok    $name  ($base $extra)"
+    else
+        echo "FAIL  $name (see below)"
+        tail -n 20 "$work/$name.log"
+        status=1
+    fi
+done
+exit $status
