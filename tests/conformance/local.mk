@@ -1,1 +1,38 @@
-# tests/conformance/local.mk
+# tests/conformance/local.mk — each feature scene is one test, run by
+# check-scene.sh against reference/NAME.png (see that script).
+TEST_EXTENSIONS = .pov
+# The povtrace under test is passed in the environment (not through
+# AM_TESTS_ENVIRONMENT, which other fragments may want to set).
+POV_LOG_COMPILER = env POVTRACE=$(abs_top_builddir)/povtrace$(EXEEXT) \
+	$(SHELL) $(srcdir)/tests/conformance/check-scene.sh
+CONFORMANCE_SCENES = \
+	scenes/ambient.pov \
+	scenes/antialias.pov \
+	scenes/background.pov \
+	scenes/basics.pov \
+	scenes/brilliance.pov \
+	scenes/camera.pov \
+	scenes/checker.pov \
+	scenes/colors_inc.pov \
+	scenes/expressions.pov \
+	scenes/filtered_shadows.pov \
+	scenes/gamma_36.pov \
+	scenes/gamma_default.pov \
+	scenes/lights.pov \
+	scenes/max_trace_level.pov \
+	scenes/no_shadow.pov \
+	scenes/phong.pov \
+	scenes/reflection.pov \
+	scenes/refraction.pov \
+	scenes/showcase.pov \
+	scenes/specular.pov \
+	scenes/transforms.pov
+TESTS += $(CONFORMANCE_SCENES)
+EXTRA_DIST += $(CONFORMANCE_SCENES) tests/conformance/check-scene.sh \
+	tests/conformance/table.sh reference
+conformance-table:
+	@$(SHELL) $(srcdir)/tests/conformance/table.sh .
+.PHONY: conformance-table
+# The harness's own test (synthetic images with known differences).
+TESTS += tests/conformance/selftest.sh
+EXTRA_DIST += tests/conformance/selftest.sh
