@@ -73,6 +73,7 @@ typedef struct PtOptions {
      * directory.  Owned by the caller; must outlive parse calls. */
     const char *const *library_paths;
     int n_library_paths;
+    int tga_rle;                /* +FC: run-length compressed TGA (+FT: not) */
 } PtOptions;
 
 typedef struct PtScene PtScene;   /* opaque: a parsed, ready-to-render scene */
