@@ -1,1 +1,10 @@
-# tests/lang.mk
+# tests/lang.mk — tests of the scene language (src/lang).
+check_PROGRAMS += tests/unit/parse_driver tests/unit/test_lexer tests/unit/test_expr
+tests_unit_parse_driver_SOURCES = tests/unit/parse_driver.c
+tests_unit_parse_driver_LDADD = $(PT_LIBS)
+tests_unit_test_lexer_SOURCES = tests/unit/test_lexer.c
+tests_unit_test_lexer_LDADD = $(PT_LIBS)
+tests_unit_test_expr_SOURCES = tests/unit/test_expr.c
+tests_unit_test_expr_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_lexer tests/unit/test_expr tests/errors/run.sh tests/errors/sanity.sh
+EXTRA_DIST += tests/errors/run.sh tests/errors/sanity.sh

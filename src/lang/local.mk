@@ -1,1 +1,5 @@
-# lang module: add its sources here
+# src/lang/local.mk — the scene language: lexer, directives, expressions, parser.
+libpovtrace_a_SOURCES += src/lang/keywords.h src/lang/lang.h src/lang/diag.c \
+	src/lang/lexer.c src/lang/symtab.c src/lang/stream.c src/lang/expr.c \
+	src/lang/xform.c src/lang/texture.c src/lang/objects.c src/lang/items.c \
+	src/lang/api.c

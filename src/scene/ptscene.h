@@ -8,6 +8,7 @@
 struct PtScene {
     Scene *scene;
     double parse_seconds;
+    double working_gamma; /* set by the parser (see pt_scene_working_gamma) */
 };
 
 #endif

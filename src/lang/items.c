@@ -1,0 +1,306 @@
+/* items.c — lang stage: the scene statements (camera, light_source,
+ * global_settings, background, objects), the right-hand side of
+ * #declare/#local, and the top-level loop that builds the Scene. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "lang/lang.h"
+
+/* A right vector shorter than this cannot be re-oriented by look_at. */
+#define CAMERA_MIN_LENGTH 1e-12 /* guards the normalisation in look_at */
+
+static _Noreturn void unexpected(Parser *P, const char *block)
+{
+    lang_reject_unsupported(P);
+    if (P->tok.kind == TOK_IDENT && !sym_lookup(&P->tok))
+        lang_error(P, "unknown keyword '%s' in %s", P->tok.str, block);
+    char b[128];
+    lang_error(P, "unexpected %s in %s", lang_describe(&P->tok, b, sizeof b), block);
+}
+
+/* look_at: point the camera at `at`, keeping the lengths of direction,
+ * up and right and the handedness of right; the new right is
+ * perpendicular to sky and the new direction, the new up to both. */
+static void camera_look_at(Parser *P, Camera *c, Vec3 sky, Vec3 at, const Token *where)
+{
+    double dl = v3_len(c->direction), ul = v3_len(c->up), rl = v3_len(c->right);
+    double hand = v3_dot(v3_cross(c->up, c->direction), c->right);
+    Vec3 d = v3_sub(at, c->location);
+    if (v3_len(d) < CAMERA_MIN_LENGTH)
+        lang_error_at(P, where, PT_ERR_PARSE, "look_at point equals the camera location");
+    d = v3_norm(d);
+    Vec3 r = v3_cross(sky, d);
+    if (v3_len(r) < CAMERA_MIN_LENGTH)
+        lang_error_at(P, where, PT_ERR_PARSE, "look_at direction is parallel to the sky vector");
+    r = v3_norm(r);
+    Vec3 u = v3_cross(d, r);
+    c->direction = v3_scale(d, dl);
+    c->right = v3_scale(r, hand > 0 ? rl : -rl);
+    c->up = v3_scale(u, ul);
+}
+
+/* CAMERA = camera '{' [ CAMERA_IDENT ] { CAMERA_ITEM } '}'
+ * CAMERA_ITEM = perspective | orthographic | location V | look_at V
+ *   | direction V | up V | right V | sky V | angle F | TRANSFORM_ITEM */
+void item_parse_camera(Parser *P, Camera *cam)
+{
+    lang_expect(P, TOK_CAMERA);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    Camera c = *cam;
+    Vec3 sky = v3(0, 1, 0);
+    if (P->tok.kind == TOK_IDENT) {
+        Binding *b = sym_lookup(&P->tok);
+        if (!b)
+            lang_error(P, "undeclared identifier '%s'", P->tok.str);
+        if (b->val.kind != VAL_CAMERA)
+            lang_error(P, "camera expected but found %s identifier '%s'",
+                       sym_kind_name(b->val.kind), P->tok.str);
+        c = *b->val.p.cam;
+        lang_advance(P);
+    }
+    for (;;) {
+        Token it = P->tok;
+        Transform t;
+        if (it.kind == '}')
+            break;
+        if (xform_parse_item(P, &t)) {
+            c.location = matrix_point(&t.fwd, c.location);
+            c.direction = matrix_dir(&t.fwd, c.direction);
+            c.up = matrix_dir(&t.fwd, c.up);
+            c.right = matrix_dir(&t.fwd, c.right);
+            continue;
+        }
+        lang_advance(P);
+        switch (it.kind) {
+        case TOK_PERSPECTIVE: c.kind = CAM_PERSPECTIVE; break;
+        case TOK_ORTHOGRAPHIC: c.kind = CAM_ORTHOGRAPHIC; break;
+        case TOK_LOCATION: c.location = expr_vector(P); break;
+        case TOK_DIRECTION: c.direction = expr_vector(P); break;
+        case TOK_UP: c.up = expr_vector(P); break;
+        case TOK_RIGHT: c.right = expr_vector(P); break;
+        case TOK_SKY: sky = expr_vector(P); break;
+        case TOK_LOOK_AT: camera_look_at(P, &c, sky, expr_vector(P), &it); break;
+        case TOK_ANGLE: {
+            Token at = P->tok;
+            double a = expr_float(P);
+            if (a <= 0.0 || a >= 180.0)
+                lang_error_at(P, &at, PT_ERR_PARSE, "camera angle must be between 0 and 180");
+            /* The direction length that makes the image width span `a` degrees. */
+            if (c.kind == CAM_PERSPECTIVE) {
+                double len = 0.5 * v3_len(c.right) / tan(a * M_PI / 360.0);
+                c.direction = v3_scale(v3_norm(c.direction), len);
+            }
+            break;
+        }
+        default:
+            P->tok = it;
+            unexpected(P, "camera");
+        }
+    }
+    lang_expect_close(P, '}', "camera", &open);
+    *cam = c;
+}
+
+/* LIGHT = light_source '{' VECTOR [','] COLOUR { LIGHT_ITEM } '}'
+ * LIGHT_ITEM = shadowless | fade_distance F | fade_power F | parallel
+ *   | point_at V | TRANSFORM_ITEM */
+static void parse_light(Parser *P)
+{
+    lang_expect(P, TOK_LIGHT_SOURCE);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    Light l;
+    memset(&l, 0, sizeof l);
+    l.kind = LIGHT_POINT;
+    l.pos = expr_vector(P);
+    lang_accept(P, ',');
+    l.colour = colour_rgb(expr_colour(P));
+    for (;;) {
+        Token it = P->tok;
+        Transform t;
+        if (it.kind == '}')
+            break;
+        if (xform_parse_item(P, &t)) {
+            l.pos = matrix_point(&t.fwd, l.pos);
+            l.point_at = matrix_point(&t.fwd, l.point_at);
+            continue;
+        }
+        lang_advance(P);
+        switch (it.kind) {
+        case TOK_SHADOWLESS: l.shadowless = true; break;
+        case TOK_FADE_DISTANCE: l.fade_distance = expr_float(P); break;
+        case TOK_FADE_POWER: l.fade_power = expr_float(P); break;
+        case TOK_PARALLEL: l.kind = LIGHT_PARALLEL; break;
+        case TOK_POINT_AT: l.point_at = expr_vector(P); break;
+        case TOK_SPOTLIGHT:
+            lang_error_at(P, &it, PT_ERR_PARSE, "'spotlight' is not supported yet");
+        case TOK_AREA_LIGHT:
+            lang_error_at(P, &it, PT_ERR_PARSE, "'area_light' is not supported yet");
+        default:
+            P->tok = it;
+            unexpected(P, "light_source");
+        }
+    }
+    lang_expect_close(P, '}', "light_source", &open);
+    if (!scene_add_light(P->scene, &l))
+        lang_nomem(P);
+}
+
+/* GLOBALS = global_settings '{' { assumed_gamma F | max_trace_level F
+ *   | adc_bailout F | ambient_light COLOUR } '}' */
+static void parse_global_settings(Parser *P)
+{
+    lang_expect(P, TOK_GLOBAL_SETTINGS);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    Globals *g = &P->scene->globals;
+    for (;;) {
+        Token it = P->tok;
+        if (it.kind == '}')
+            break;
+        lang_advance(P);
+        switch (it.kind) {
+        case TOK_ASSUMED_GAMMA: {
+            Token at = P->tok;
+            g->assumed_gamma = expr_float(P);
+            if (g->assumed_gamma <= 0.0)
+                lang_error_at(P, &at, PT_ERR_PARSE, "assumed_gamma must be positive");
+            P->gamma_set = true;
+            break;
+        }
+        case TOK_MAX_TRACE_LEVEL: g->max_trace_level = (int)expr_float(P); break;
+        case TOK_ADC_BAILOUT: g->adc_bailout = expr_float(P); break;
+        case TOK_AMBIENT_LIGHT: g->ambient_light = colour_rgb(expr_colour(P)); break;
+        default:
+            P->tok = it;
+            unexpected(P, "global_settings");
+        }
+    }
+    lang_expect_close(P, '}', "global_settings", &open);
+}
+
+/* BACKGROUND = background '{' COLOUR '}' */
+static void parse_background(Parser *P)
+{
+    lang_expect(P, TOK_BACKGROUND);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    P->scene->background = expr_colour(P);
+    lang_expect_close(P, '}', "background", &open);
+}
+
+/* RVALUE = OBJECT | PIGMENT | FINISH | TEXTURE | INTERIOR | CAMERA
+ *        | transform ( IDENT | '{' ... '}' ) | STRING | IDENT | EXPR */
+Value item_parse_rvalue(Parser *P)
+{
+    Value v;
+    memset(&v, 0, sizeof v);
+    int k = P->tok.kind;
+    if (obj_starts(P)) {
+        v.kind = VAL_OBJECT;
+        v.p.obj = obj_parse(P);
+    } else if (k == TOK_PIGMENT) {
+        v.kind = VAL_PIGMENT;
+        v.p.pig = tex_parse_pigment(P);
+    } else if (k == TOK_FINISH) {
+        v.kind = VAL_FINISH;
+        v.p.fin = tex_parse_finish(P);
+    } else if (k == TOK_TEXTURE) {
+        v.kind = VAL_TEXTURE;
+        v.p.tex = tex_parse_texture(P);
+    } else if (k == TOK_INTERIOR) {
+        v.kind = VAL_INTERIOR;
+        v.p.inr = tex_parse_interior(P);
+    } else if (k == TOK_CAMERA) {
+        v.kind = VAL_CAMERA;
+        v.p.cam = lang_alloc(P, sizeof *v.p.cam);
+        /* A declared camera starts from POV-Ray's defaults. */
+        Camera def = {CAM_PERSPECTIVE, {0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {1.33, 0, 0}};
+        *v.p.cam = def;
+        item_parse_camera(P, v.p.cam);
+    } else if (k == TOK_TRANSFORM) {
+        lang_advance(P);
+        v.kind = VAL_TRANSFORM;
+        v.p.tr = lang_alloc(P, sizeof *v.p.tr);
+        *v.p.tr = xform_parse_body(P);
+    } else if (k == TOK_STRING) {
+        v.kind = VAL_STRING;
+        v.str = P->tok.str;
+        lang_advance(P);
+    } else if (k == TOK_IDENT && sym_lookup(&P->tok) &&
+               !expr_starts(P)) { /* a non-numeric identifier: copy it */
+        Binding *b = sym_lookup(&P->tok);
+        v = b->val;
+        if (v.kind == VAL_OBJECT)
+            v.p.obj = obj_copy(P, v.p.obj, &P->tok);
+        else if (v.kind == VAL_MACRO)
+            lang_error(P, "macro calls are not supported yet ('%s')", P->tok.str);
+        lang_advance(P);
+    } else {
+        const char *old = P->expect;
+        P->expect = "value";
+        Num n = expr_parse(P);
+        P->expect = old;
+        int c = P->tok.kind;
+        if (n.colour || c == TOK_RED || c == TOK_GREEN || c == TOK_BLUE || c == TOK_FILTER ||
+            c == TOK_TRANSMIT) {
+            Colour col = expr_num_to_colour(&n);
+            /* Trailing component keywords: "Cyan red 0.6". */
+            while (P->tok.kind == TOK_RED || P->tok.kind == TOK_GREEN || P->tok.kind == TOK_BLUE ||
+                   P->tok.kind == TOK_FILTER || P->tok.kind == TOK_TRANSMIT) {
+                int kw = P->tok.kind;
+                lang_advance(P);
+                double f = expr_float(P);
+                if (kw == TOK_RED) col.r = f;
+                else if (kw == TOK_GREEN) col.g = f;
+                else if (kw == TOK_BLUE) col.b = f;
+                else if (kw == TOK_FILTER) col.f = f;
+                else col.t = f;
+            }
+            v.kind = VAL_COLOUR;
+            Num cn = {5, true, {col.r, col.g, col.b, col.f, col.t}};
+            v.num = cn;
+        } else {
+            v.kind = n.dim == 1 ? VAL_FLOAT : VAL_VECTOR;
+            v.num = n;
+        }
+    }
+    return v;
+}
+
+/* SCENE = { STATEMENT } EOF
+ * STATEMENT = CAMERA | LIGHT | GLOBALS | BACKGROUND | OBJECT   (directives anywhere) */
+void item_parse_scene(Parser *P)
+{
+    while (P->tok.kind != TOK_EOF) {
+        switch (P->tok.kind) {
+        case TOK_CAMERA: item_parse_camera(P, &P->scene->camera); break;
+        case TOK_LIGHT_SOURCE: parse_light(P); break;
+        case TOK_GLOBAL_SETTINGS: parse_global_settings(P); break;
+        case TOK_BACKGROUND: parse_background(P); break;
+        case TOK_SPHERE: case TOK_PLANE: case TOK_BOX: case TOK_OBJECT: {
+            Object *o = obj_parse(P);
+            if (!scene_add_object(P->scene, o))
+                lang_nomem(P);
+            break;
+        }
+        default:
+            lang_reject_unsupported(P);
+            if (P->tok.kind == TOK_IDENT) {
+                Binding *b = sym_lookup(&P->tok);
+                if (!b)
+                    lang_error(P, "unknown keyword '%s'", P->tok.str);
+                if (b->val.kind == VAL_MACRO)
+                    lang_error(P, "macro calls are not supported yet ('%s')", P->tok.str);
+                lang_error(P, "a %s identifier cannot stand alone here ('%s')",
+                           sym_kind_name(b->val.kind), P->tok.str);
+            }
+            char buf[128];
+            lang_error(P, "unexpected %s: an object, camera, light_source, "
+                          "global_settings or background was expected",
+                       lang_describe(&P->tok, buf, sizeof buf));
+        }
+    }
+}

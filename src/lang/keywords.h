@@ -1,0 +1,87 @@
+/* keywords.h — lang stage: the one list of reserved words and directives.
+ * Each K(NAME, "spelling") / X(NAME, "spelling") entry generates an enum member (TOK_NAME or
+ * DIR_NAME) and the name table used by the lexer and by diagnostics, so the
+ * two can never drift apart.  grammar/povtrace.ebnf uses these spellings. */
+#ifndef PT_LANG_KEYWORDS_H
+#define PT_LANG_KEYWORDS_H
+
+/* Reserved words (alphabetical). */
+#define PT_KEYWORDS(K) \
+    K(ABS, "abs") K(ACOS, "acos") K(ADC_BAILOUT, "adc_bailout") \
+    K(AMBIENT, "ambient") K(AMBIENT_LIGHT, "ambient_light") K(ANGLE, "angle") \
+    K(AREA_LIGHT, "area_light") K(ASIN, "asin") K(ASSUMED_GAMMA, "assumed_gamma") \
+    K(ATAN, "atan") K(ATAN2, "atan2") K(BACKGROUND, "background") K(BLUE, "blue") \
+    K(BOX, "box") K(BRILLIANCE, "brilliance") K(CAMERA, "camera") K(CEIL, "ceil") \
+    K(CHECKER, "checker") K(CLOCK, "clock") K(COLOR, "color") K(COLOUR, "colour") \
+    K(CONSERVE_ENERGY, "conserve_energy") K(COS, "cos") K(DEGREES, "degrees") \
+    K(DIFFUSE, "diffuse") K(DIRECTION, "direction") \
+    K(DOUBLE_ILLUMINATE, "double_illuminate") K(EMISSION, "emission") K(EXP, "exp") \
+    K(FADE_DISTANCE, "fade_distance") K(FADE_POWER, "fade_power") K(FALLOFF, "falloff") \
+    K(FALSE, "false") K(FILTER, "filter") K(FINISH, "finish") K(FLOOR, "floor") \
+    K(FRESNEL, "fresnel") K(GLOBAL_SETTINGS, "global_settings") K(GRAY, "gray") \
+    K(GREEN, "green") K(HOLLOW, "hollow") K(IMAGE_HEIGHT, "image_height") \
+    K(IMAGE_WIDTH, "image_width") K(INT, "int") K(INTERIOR, "interior") \
+    K(INVERSE, "inverse") K(IOR, "ior") K(LIGHT_SOURCE, "light_source") \
+    K(LN, "ln") K(LOCATION, "location") K(LOG, "log") K(LOOK_AT, "look_at") \
+    K(MATRIX, "matrix") K(MAX, "max") K(MAX_TRACE_LEVEL, "max_trace_level") \
+    K(METALLIC, "metallic") K(MIN, "min") K(MOD, "mod") K(NO, "no") \
+    K(NO_IMAGE, "no_image") K(NO_REFLECTION, "no_reflection") K(NO_SHADOW, "no_shadow") \
+    K(OBJECT, "object") K(OFF, "off") K(ON, "on") K(ORTHOGRAPHIC, "orthographic") \
+    K(PARALLEL, "parallel") K(PERSPECTIVE, "perspective") K(PHONG, "phong") \
+    K(PHONG_SIZE, "phong_size") K(PI, "pi") K(PIGMENT, "pigment") K(PLANE, "plane") \
+    K(POINT_AT, "point_at") K(POW, "pow") K(RADIANS, "radians") K(RED, "red") \
+    K(REFLECTION, "reflection") K(RGB, "rgb") K(RGBF, "rgbf") K(RGBFT, "rgbft") \
+    K(RGBT, "rgbt") K(RIGHT, "right") K(ROTATE, "rotate") K(ROUGHNESS, "roughness") \
+    K(SCALE, "scale") K(SHADOWLESS, "shadowless") K(SIN, "sin") K(SKY, "sky") \
+    K(SPECULAR, "specular") K(SPHERE, "sphere") K(SPOTLIGHT, "spotlight") \
+    K(SQRT, "sqrt") K(SRGB, "srgb") K(SRGBF, "srgbf") K(SRGBFT, "srgbft") \
+    K(SRGBT, "srgbt") K(T, "t") K(TAN, "tan") K(TEXTURE, "texture") \
+    K(TRANSFORM, "transform") K(TRANSLATE, "translate") K(TRANSMIT, "transmit") \
+    K(TRUE, "true") K(U, "u") K(UP, "up") K(V, "v") K(VCROSS, "vcross") \
+    K(VDOT, "vdot") K(VERSION, "version") K(VLENGTH, "vlength") \
+    K(VNORMALIZE, "vnormalize") K(VROTATE, "vrotate") K(X, "x") K(Y, "y") \
+    K(YES, "yes") K(Z, "z")
+
+/* Words that may follow '#'.  Those not implemented give a clear
+ * "'#while' is not supported yet" error when met. */
+#define PT_DIRECTIVES(X) \
+    X(BREAK, "break") X(CASE, "case") X(DEBUG, "debug") X(DECLARE, "declare") \
+    X(DEFAULT, "default") X(ELSE, "else") X(ELSEIF, "elseif") X(END, "end") \
+    X(ERROR, "error") X(FCLOSE, "fclose") X(FOPEN, "fopen") X(FOR, "for") \
+    X(IF, "if") X(IFDEF, "ifdef") X(IFNDEF, "ifndef") X(INCLUDE, "include") \
+    X(LOCAL, "local") X(MACRO, "macro") X(RANGE, "range") X(READ, "read") \
+    X(RENDER, "render") X(STATISTICS, "statistics") X(SWITCH, "switch") \
+    X(UNDEF, "undef") X(VERSION, "version") X(WARNING, "warning") \
+    X(WHILE, "while") X(WRITE, "write")
+
+/* POV-Ray words not implemented yet: met anywhere, they give "'union' is
+ * not supported yet" instead of a confusing syntax error. */
+#define PT_UNSUPPORTED(X) \
+    X("adaptive") X("agate") X("aperture") X("area_illumination") X("array") \
+    X("average") X("bicubic_patch") X("blob") X("blur_samples") \
+    X("bounded_by") X("boxed") X("bozo") X("brick") X("bump_map") X("bumps") \
+    X("caustics") X("chr") X("circular") X("clipped_by") X("color_map") \
+    X("colour_map") X("concat") X("cone") X("confidence") X("crackle") \
+    X("crand") X("cubic") X("cylinder") X("cylindrical") X("defined") \
+    X("dents") X("difference") X("disc") X("dispersion") \
+    X("dispersion_samples") X("fade_color") X("file_exists") X("fisheye") \
+    X("focal_point") X("fog") X("function") X("gradient") X("granite") \
+    X("height_field") X("hexagon") X("image_map") X("interior_texture") \
+    X("intersection") X("irid") X("isosurface") X("jitter") \
+    X("julia_fractal") X("lambda") X("lathe") X("lemon") X("leopard") \
+    X("looks_like") X("mandel") X("marble") X("material") X("material_map") \
+    X("media") X("media_attenuation") X("media_interaction") X("merge") \
+    X("mesh") X("mesh2") X("normal") X("normal_map") X("octaves") X("omega") \
+    X("omnimax") X("onion") X("orient") X("ovus") X("panoramic") \
+    X("parametric") X("photons") X("pigment_map") X("planar") X("poly") \
+    X("polygon") X("prism") X("projected_through") X("quadric") X("quartic") \
+    X("quick_color") X("radial") X("radiosity") X("radius") X("rainbow") \
+    X("rand") X("ripples") X("seed") X("select") X("sky_sphere") \
+    X("smooth_triangle") X("sor") X("sphere_sweep") X("spherical") \
+    X("spline") X("spotted") X("str") X("strcmp") X("strlen") X("strlwr") \
+    X("strupr") X("substr") X("superellipsoid") X("text") X("texture_map") \
+    X("tightness") X("torus") X("triangle") X("turbulence") \
+    X("ultra_wide_angle") X("union") X("uv_mapping") X("variance") X("vstr") \
+    X("warp") X("waves") X("wood") X("wrinkles")
+
+#endif /* PT_LANG_KEYWORDS_H */

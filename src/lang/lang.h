@@ -1,0 +1,267 @@
+/* lang.h — lang stage: the parser's internal interface, shared by the
+ * lexer, the token stream (directives), the expression evaluator, the
+ * texture/object/scene-item parsers and the public entry points.  Nothing
+ * outside src/lang includes it.
+ *
+ * Life of a parse: every file is lexed once into a token array
+ * (SourceFile.toks); a stack of cursors walks those arrays (an #include
+ * pushes one); lang_advance() hands the grammar functions one token of
+ * lookahead (Parser.tok) after executing any directives in between.
+ * Every error formats a PtError and longjmps to the one handler in
+ * api.c, which frees the token arrays, the parse arena and the scene. */
+#ifndef PT_LANG_H
+#define PT_LANG_H
+
+#include <setjmp.h>
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "povtrace.h"
+#include "lang/keywords.h"
+#include "scene/scene.h"
+
+/* ---- tokens --------------------------------------------------------- */
+
+/* Single-character punctuation uses its own character code. */
+enum {
+    TOK_EOF = 0,
+    TOK_LE = 256, /* <= */
+    TOK_GE,       /* >= */
+    TOK_NE,       /* != */
+    TOK_NUMBER,
+    TOK_STRING,
+    TOK_IDENT,       /* not a reserved word; str is the interned name */
+    TOK_DIRECTIVE,   /* '#word'; sub is a DIR_* */
+    TOK_UNSUPPORTED, /* a POV-Ray word povtrace does not implement yet */
+#define PT_X(n, s) TOK_##n,
+    PT_KEYWORDS(PT_X)
+#undef PT_X
+    TOK_KIND_END
+};
+
+enum {
+#define PT_X(n, s) DIR_##n,
+    PT_DIRECTIVES(PT_X)
+#undef PT_X
+    DIR_COUNT
+};
+
+typedef struct Token {
+    int kind;
+    int sub;         /* DIR_* for TOK_DIRECTIVE */
+    int file;        /* index into Parser.files */
+    int line, col;   /* 1-based; col counts bytes (a tab is one column) */
+    double num;      /* TOK_NUMBER */
+    const char *str; /* TOK_IDENT/TOK_UNSUPPORTED: interned name; TOK_STRING: text */
+    struct Intern *id; /* TOK_IDENT: the interned entry (bindings hang off it) */
+} Token;
+
+typedef struct SourceFile {
+    char *name;   /* as shown in diagnostics (malloc'd) */
+    char *text;   /* whole file, NUL-terminated (malloc'd) */
+    size_t len;
+    Token *toks;  /* ntoks tokens, the last one TOK_EOF (malloc'd) */
+    int ntoks;
+} SourceFile;
+
+/* ---- values ---------------------------------------------------------- */
+
+typedef enum ValKind {
+    VAL_NONE, VAL_FLOAT, VAL_VECTOR, VAL_COLOUR, VAL_STRING, VAL_OBJECT,
+    VAL_PIGMENT, VAL_FINISH, VAL_TEXTURE, VAL_INTERIOR, VAL_TRANSFORM,
+    VAL_CAMERA, VAL_MACRO
+} ValKind;
+
+/* A numeric expression value: dim 1 is a float, 2..5 a vector; a colour
+ * always has dim 5. */
+typedef struct Num {
+    int dim;
+    bool colour;
+    double v[5];
+} Num;
+
+typedef struct Value {
+    ValKind kind;
+    Num num;              /* FLOAT, VECTOR, COLOUR */
+    const char *str;      /* STRING (parse arena) */
+    union {
+        Object *obj;      /* a prototype: copied on each use */
+        Pigment *pig;
+        Finish *fin;
+        Texture *tex;
+        Interior *inr;
+        Transform *tr;
+        Camera *cam;
+    } p;
+} Value;
+
+/* One binding of a name; bindings of one name stack by scope depth. */
+typedef struct Binding {
+    Value val;
+    int depth;               /* 0 = global (#declare) */
+    struct Binding *below;   /* same name, outer scope */
+    struct Binding *next_local; /* Parser.locals chain */
+    struct Intern *name;
+} Binding;
+
+/* An interned spelling.  Reserved words are interned with kind set. */
+typedef struct Intern {
+    const char *name;
+    int kind;            /* TOK_IDENT, TOK_UNSUPPORTED or a keyword TOK_* */
+    Binding *binding;    /* innermost binding, NULL if undeclared */
+    struct Intern *next; /* hash chain */
+} Intern;
+
+/* ---- parser state ------------------------------------------------------ */
+
+enum {
+    LANG_MAX_INCLUDE = 64, /* include nesting (POV-Ray allows about 10) */
+    LANG_MAX_COND = 256,   /* open #if/#ifdef/#ifndef at once */
+    LANG_MAX_DEPTH = 200   /* grammar/expression recursion guard */
+};
+
+typedef struct Cursor {
+    int file, pos;
+    int nconds_at_entry; /* #if frames open when this file was entered */
+} Cursor;
+
+typedef struct CondFrame {
+    Token at;    /* the #if token, for "#if without #end" */
+    bool done;   /* a branch has been taken: skip the rest */
+} CondFrame;
+
+typedef struct Parser {
+    jmp_buf on_error;
+    PtError *err;
+    const PtOptions *opt;
+    Scene *scene;              /* built here; freed by api.c on error */
+    Arena tmp;                 /* interned names, bindings, strings */
+    SourceFile **files;        /* every file lexed (malloc'd array) */
+    int nfiles, capfiles;
+    Intern **itab;             /* intern hash table (malloc'd) */
+    size_t icap, icount;
+    Cursor cur[LANG_MAX_INCLUDE];
+    int ncur;
+    CondFrame conds[LANG_MAX_COND];
+    int nconds;
+    Token tok;                 /* lookahead */
+    Token prev;                /* last token consumed */
+    int depth;                 /* recursion depth */
+    int scope;                 /* local scope depth (one per include) */
+    Binding *locals;           /* bindings with depth > 0, innermost first */
+    int brace;                 /* '{' minus '}' handed out so far */
+    bool hold;                 /* inside a directive: do not run another one ... */
+    int hold_brace;            /* ... that follows at this brace level */
+    int no_gt;                 /* > closes a vector literal, not a comparison */
+    const char *expect;        /* "float", "vector", "colour": for type errors */
+    bool version_set;          /* a #version was given */
+    bool gamma_set;            /* assumed_gamma was given */
+} Parser;
+
+/* ---- diag.c: errors and token checks ------------------------------------- */
+
+/* Format "file:line:col: error: msg", the source line and a caret under
+ * token t into P->err with `code`, then unwind to the handler. */
+_Noreturn void lang_error_at(Parser *P, const Token *t, int code, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+/* The same at the lookahead token, code PT_ERR_PARSE. */
+_Noreturn void lang_error(Parser *P, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+/* Report that allocation failed (code PT_ERR_NOMEM). */
+_Noreturn void lang_nomem(Parser *P);
+/* Checked allocations in the scene arena and in the parse arena. */
+void *lang_alloc(Parser *P, size_t n);
+void *lang_tmp_alloc(Parser *P, size_t n);
+/* Error out if a POV-Ray word povtrace does not implement is next. */
+void lang_reject_unsupported(Parser *P);
+/* Printable name of a token kind: "'{'", "'sphere'", "number"... */
+const char *lang_kind_name(int kind);
+/* Describe token t for messages: "'sphere'", "identifier 'Foo'", "number 3"... */
+const char *lang_describe(const Token *t, char *buf, size_t n);
+
+bool lang_test(Parser *P, int kind);        /* lookahead is kind? */
+bool lang_accept(Parser *P, int kind);      /* if so consume it */
+void lang_expect(Parser *P, int kind);      /* consume or "'x' expected" */
+/* Consume `close` or fail with "'}' expected (to close 'what' at line N)". */
+void lang_expect_close(Parser *P, int close, const char *what, const Token *open);
+void lang_enter(Parser *P);                 /* recursion guard */
+void lang_leave(Parser *P);
+
+/* ---- lexer.c ------------------------------------------------------------------ */
+
+/* Intern a spelling (n bytes at s).  Never NULL (errors unwind). */
+Intern *lang_intern(Parser *P, const char *s, size_t n);
+/* Enter the reserved words into the intern table. */
+void lang_intern_keywords(Parser *P);
+/* Read `path` (NULL text) or take `text` (len bytes), lex it into a new
+ * SourceFile and return its index.  `name` is shown in diagnostics.
+ * `from` is the #include token for I/O errors (NULL for the main file:
+ * then a missing file is a plain "cannot open" PT_ERR_IO). */
+int lang_lex_file(Parser *P, const char *name, const char *text, size_t len,
+                  const Token *from);
+void lang_free_files(Parser *P);
+
+/* ---- stream.c: the token stream and directives ---------------------------- */
+
+/* Start reading file index f (pushes a cursor and a local scope). */
+void lang_stream_push(Parser *P, int f);
+/* Move the lookahead on by one token, executing directives. */
+void lang_advance(Parser *P);
+
+/* ---- symtab.c --------------------------------------------------------------- */
+
+/* Innermost binding of the identifier in token t, NULL if undeclared. */
+Binding *sym_lookup(const Token *t);
+/* #declare (global=true) or #local a value. */
+void sym_define(Parser *P, Intern *name, const Value *v, bool global);
+void sym_undef(Intern *name);
+/* Drop the bindings of the innermost local scope. */
+void sym_pop_scope(Parser *P);
+const char *sym_kind_name(ValKind k);
+
+/* ---- expr.c ------------------------------------------------------------------- */
+
+/* Can the lookahead start a numeric expression? */
+bool expr_starts(Parser *P);
+Num expr_parse(Parser *P);           /* any numeric expression */
+double expr_float(Parser *P);
+Vec3 expr_vector(Parser *P);         /* a float promotes to <f,f,f> */
+Colour expr_colour(Parser *P);       /* COLOUR with POV-Ray's conversions */
+/* Convert a parsed numeric value to a colour (POV-Ray's rules). */
+Colour expr_num_to_colour(const Num *n);
+/* sRGB-encoded component to linear. */
+double expr_srgb_decode(double c);
+
+/* ---- xform.c ---------------------------------------------------------------- */
+
+/* If the lookahead is translate/rotate/scale/matrix/transform, parse it
+ * into *t and return true. */
+bool xform_parse_item(Parser *P, Transform *t);
+/* transform { items } (also `transform Ident`). */
+Transform xform_parse_body(Parser *P);
+
+/* ---- texture.c ---------------------------------------------------------------- */
+
+Pigment *tex_parse_pigment(Parser *P);   /* at 'pigment' */
+Finish *tex_parse_finish(Parser *P);     /* at 'finish' */
+Texture *tex_parse_texture(Parser *P);   /* at 'texture' */
+Interior *tex_parse_interior(Parser *P); /* at 'interior' */
+/* A copy of p (and its sub-pigments' headers) in the scene arena. */
+Pigment *tex_copy_pigment(Parser *P, const Pigment *p);
+/* A pigment transformed by t (a copy; p is not changed). */
+Pigment *tex_transform_pigment(Parser *P, const Pigment *p, const Transform *t);
+
+/* ---- objects.c ---------------------------------------------------------------- */
+
+bool obj_starts(Parser *P);
+Object *obj_parse(Parser *P);            /* sphere/plane/box/object {...} */
+Object *obj_copy(Parser *P, const Object *o, const Token *where);
+
+/* ---- items.c ------------------------------------------------------------------ */
+
+void item_parse_camera(Parser *P, Camera *cam); /* at 'camera' */
+void item_parse_scene(Parser *P);               /* the whole file */
+/* Parse the value after '=' in #declare/#local. */
+Value item_parse_rvalue(Parser *P);
+
+#endif /* PT_LANG_H */

@@ -1,0 +1,177 @@
+/* objects.c — lang stage: object statements (sphere, plane, box, object)
+ * and the object modifiers, applied in order: a transform moves the
+ * texture given before it with the object (object_transform), a texture
+ * given after a transform is not moved by it. */
+#include <string.h>
+
+#include "lang/lang.h"
+
+bool obj_starts(Parser *P)
+{
+    int k = P->tok.kind;
+    return k == TOK_SPHERE || k == TOK_PLANE || k == TOK_BOX || k == TOK_OBJECT;
+}
+
+Object *obj_copy(Parser *P, const Object *o, const Token *where)
+{
+    size_t size = 0;
+    if (strcmp(o->cls->name, "sphere") == 0)
+        size = sizeof(Sphere);
+    else if (strcmp(o->cls->name, "plane") == 0)
+        size = sizeof(Plane);
+    else if (strcmp(o->cls->name, "box") == 0)
+        size = sizeof(Box);
+    else
+        lang_error_at(P, where, PT_ERR_PARSE, "copying a '%s' object is not supported yet",
+                      o->cls->name);
+    Object *n = lang_alloc(P, size);
+    memcpy(n, o, size);
+    return n;
+}
+
+static Object *checked(Parser *P, Object *o)
+{
+    if (!o)
+        lang_nomem(P);
+    return o;
+}
+
+/* The object's texture, ready for one part of it to be replaced: a fresh
+ * copy with any transform folded into its pigment. */
+static Texture *own_texture(Parser *P, Object *o)
+{
+    Texture *t = lang_alloc(P, sizeof *t);
+    *t = o->texture ? *o->texture : texture_default;
+    if (t->trans) {
+        t->pigment = tex_transform_pigment(P, t->pigment, t->trans);
+        t->trans = NULL;
+    }
+    o->texture = t;
+    return t;
+}
+
+/* MODIFIER = PIGMENT | FINISH | TEXTURE | INTERIOR | TRANSFORM_ITEM
+ *          | no_shadow | no_image | no_reflection | double_illuminate
+ *          | hollow [BOOL] | inverse */
+static bool parse_modifier(Parser *P, Object *o)
+{
+    Transform t;
+    switch (P->tok.kind) {
+    case TOK_PIGMENT: {
+        Pigment *p = tex_parse_pigment(P);
+        own_texture(P, o)->pigment = p;
+        return true;
+    }
+    case TOK_FINISH: {
+        Finish *f = tex_parse_finish(P);
+        own_texture(P, o)->finish = f;
+        return true;
+    }
+    case TOK_TEXTURE: o->texture = tex_parse_texture(P); return true;
+    case TOK_INTERIOR: o->interior = tex_parse_interior(P); return true;
+    case TOK_NO_SHADOW: o->flags |= OBJ_NO_SHADOW; break;
+    case TOK_NO_IMAGE: o->flags |= OBJ_NO_IMAGE; break;
+    case TOK_NO_REFLECTION: o->flags |= OBJ_NO_REFLECTION; break;
+    case TOK_DOUBLE_ILLUMINATE: o->flags |= OBJ_DOUBLE_ILLUMINATE; break;
+    case TOK_INVERSE: o->flags ^= OBJ_INVERSE; break;
+    case TOK_HOLLOW:
+        lang_advance(P);
+        if (expr_starts(P) && expr_float(P) == 0.0)
+            o->flags &= ~(unsigned)OBJ_HOLLOW;
+        else
+            o->flags |= OBJ_HOLLOW;
+        return true;
+    default:
+        if (xform_parse_item(P, &t)) {
+            object_transform(&P->scene->arena, o, &t);
+            return true;
+        }
+        return false;
+    }
+    lang_advance(P);
+    return true;
+}
+
+static void parse_modifiers(Parser *P, Object *o, const char *what, const Token *open)
+{
+    while (parse_modifier(P, o))
+        ;
+    if (P->tok.kind != '}') {
+        lang_reject_unsupported(P);
+        if (P->tok.kind == TOK_IDENT && !sym_lookup(&P->tok))
+            lang_error(P, "unknown keyword '%s' in %s", P->tok.str, what);
+        if (P->tok.kind != TOK_EOF && P->tok.kind != TOK_IDENT && P->tok.kind <= TOK_UNSUPPORTED &&
+            P->tok.kind != '{') {
+            char b[128];
+            lang_error(P, "unexpected %s in %s", lang_describe(&P->tok, b, sizeof b), what);
+        }
+    }
+    lang_expect_close(P, '}', what, open);
+}
+
+/* SPHERE = sphere '{' VECTOR ',' FLOAT { MODIFIER } '}'
+ * PLANE  = plane '{' VECTOR ',' FLOAT { MODIFIER } '}'
+ * BOX    = box '{' VECTOR ',' VECTOR { MODIFIER } '}'
+ * OBJECT = object '{' ( OBJECT_IDENT | SPHERE | PLANE | BOX | OBJECT ) { MODIFIER } '}' */
+Object *obj_parse(Parser *P)
+{
+    Token kw = P->tok;
+    const char *what = lang_kind_name(kw.kind);
+    lang_advance(P);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    lang_enter(P);
+    Object *o = NULL;
+    Arena *a = &P->scene->arena;
+    switch (kw.kind) {
+    case TOK_SPHERE: {
+        Vec3 c = expr_vector(P);
+        lang_expect(P, ',');
+        Token rt = P->tok;
+        double r = expr_float(P);
+        (void)rt;
+        o = checked(P, sphere_new(a, c, r));
+        break;
+    }
+    case TOK_PLANE: {
+        Token nt = P->tok;
+        Vec3 n = expr_vector(P);
+        if (v3_len(n) == 0.0)
+            lang_error_at(P, &nt, PT_ERR_PARSE, "the normal of a plane must not be zero");
+        lang_expect(P, ',');
+        double d = expr_float(P);
+        /* POV-Ray normalises the normal and keeps the distance as given. */
+        o = checked(P, plane_new(a, v3_norm(n), d));
+        break;
+    }
+    case TOK_BOX: {
+        Vec3 c1 = expr_vector(P);
+        lang_expect(P, ',');
+        Vec3 c2 = expr_vector(P);
+        o = checked(P, box_new(a, c1, c2));
+        break;
+    }
+    default: /* object */
+        if (obj_starts(P)) {
+            o = obj_parse(P);
+        } else if (P->tok.kind == TOK_IDENT) {
+            Binding *b = sym_lookup(&P->tok);
+            if (!b)
+                lang_error(P, "undeclared identifier '%s'", P->tok.str);
+            if (b->val.kind != VAL_OBJECT)
+                lang_error(P, "object expected but found %s identifier '%s'",
+                           sym_kind_name(b->val.kind), P->tok.str);
+            o = obj_copy(P, b->val.p.obj, &P->tok);
+            lang_advance(P);
+        } else {
+            char b[128];
+            lang_reject_unsupported(P);
+            lang_error(P, "object identifier expected but found %s",
+                       lang_describe(&P->tok, b, sizeof b));
+        }
+        break;
+    }
+    parse_modifiers(P, o, what, &open);
+    lang_leave(P);
+    return o;
+}

@@ -1,0 +1,77 @@
+/* symtab.c — lang stage: identifier bindings.  Each interned name carries a
+ * stack of bindings, innermost first; #declare writes the global binding,
+ * #local the binding of the current scope (one scope per include file),
+ * and leaving a file drops the bindings of its scope.  Bindings live in
+ * the parse arena. */
+#include "lang/lang.h"
+
+const char *sym_kind_name(ValKind k)
+{
+    switch (k) {
+    case VAL_FLOAT: return "float";
+    case VAL_VECTOR: return "vector";
+    case VAL_COLOUR: return "colour";
+    case VAL_STRING: return "string";
+    case VAL_OBJECT: return "object";
+    case VAL_PIGMENT: return "pigment";
+    case VAL_FINISH: return "finish";
+    case VAL_TEXTURE: return "texture";
+    case VAL_INTERIOR: return "interior";
+    case VAL_TRANSFORM: return "transform";
+    case VAL_CAMERA: return "camera";
+    case VAL_MACRO: return "macro";
+    default: return "undefined";
+    }
+}
+
+Binding *sym_lookup(const Token *t)
+{
+    if (t->kind != TOK_IDENT || !t->id)
+        return NULL;
+    return t->id->binding;
+}
+
+/* Contract: a #declare replaces the global binding (creating it under any
+ * locals); a #local replaces or creates the binding of the current scope. */
+void sym_define(Parser *P, Intern *name, const Value *v, bool global)
+{
+    int depth = global ? 0 : P->scope;
+    Binding **link = &name->binding;
+    while (*link && (*link)->depth > depth)
+        link = &(*link)->below;
+    if (*link && (*link)->depth == depth) {
+        (*link)->val = *v;
+        return;
+    }
+    Binding *b = lang_tmp_alloc(P, sizeof *b);
+    b->val = *v;
+    b->depth = depth;
+    b->name = name;
+    b->below = *link;
+    *link = b;
+    if (depth > 0) {
+        b->next_local = P->locals;
+        P->locals = b;
+    }
+}
+
+void sym_undef(Intern *name)
+{
+    if (name->binding)
+        name->binding = name->binding->below;
+}
+
+void sym_pop_scope(Parser *P)
+{
+    while (P->locals && P->locals->depth >= P->scope) {
+        Binding *b = P->locals;
+        /* Unlink b from its name's stack, wherever #undef left it. */
+        for (Binding **link = &b->name->binding; *link; link = &(*link)->below) {
+            if (*link == b) {
+                *link = b->below;
+                break;
+            }
+        }
+        P->locals = b->next_local;
+    }
+}

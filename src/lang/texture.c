@@ -1,0 +1,267 @@
+/* texture.c — lang stage: pigment, finish, texture and interior blocks.
+ * Each block builds a new record in the scene arena (starting from a
+ * copy when it names an identifier), so declarations are never changed
+ * by later modifiers.  Transforms given inside a texture are baked into
+ * its pigment at that point, as POV-Ray applies them only to what the
+ * texture holds so far. */
+#include <stdio.h>
+#include <string.h>
+
+#include "lang/lang.h"
+
+/* Binding of the identifier in the lookahead if it has kind k, else NULL
+ * (an undeclared identifier is an error here). */
+static const Value *ident_of_kind(Parser *P, ValKind k)
+{
+    if (P->tok.kind != TOK_IDENT)
+        return NULL;
+    Binding *b = sym_lookup(&P->tok);
+    if (!b)
+        lang_error(P, "undeclared identifier '%s'", P->tok.str);
+    return b->val.kind == k ? &b->val : NULL;
+}
+
+/* "unexpected X in pigment" for a token no rule of the block accepts. */
+static _Noreturn void unexpected(Parser *P, const char *block)
+{
+    lang_reject_unsupported(P);
+    if (P->tok.kind == TOK_IDENT && !sym_lookup(&P->tok))
+        lang_error(P, "unknown keyword '%s' in %s", P->tok.str, block);
+    char b[128];
+    lang_error(P, "unexpected %s in %s", lang_describe(&P->tok, b, sizeof b), block);
+}
+
+Pigment *tex_copy_pigment(Parser *P, const Pigment *p)
+{
+    Pigment *n = lang_alloc(P, sizeof *n);
+    *n = *p;
+    return n;
+}
+
+Pigment *tex_transform_pigment(Parser *P, const Pigment *p, const Transform *t)
+{
+    Pigment *n = tex_copy_pigment(P, p);
+    Transform *nt = lang_alloc(P, sizeof *nt);
+    if (p->trans) {
+        *nt = *p->trans;
+        transform_compose(nt, t);
+    } else {
+        *nt = *t;
+    }
+    n->trans = nt;
+    return n;
+}
+
+static Pigment *solid_pigment(Parser *P, Colour c)
+{
+    Pigment *p = lang_alloc(P, sizeof *p);
+    p->kind = PIG_SOLID;
+    p->colour = c;
+    return p;
+}
+
+/* LIST_ENTRY = PIGMENT | COLOUR */
+static Pigment *list_entry(Parser *P)
+{
+    if (P->tok.kind == TOK_PIGMENT)
+        return tex_parse_pigment(P);
+    return solid_pigment(P, expr_colour(P));
+}
+
+/* PIGMENT = 'pigment' '{' [ PIGMENT_IDENT ] [ COLOUR | CHECKER ] { TRANSFORM_ITEM } '}'
+ * CHECKER = 'checker' [ LIST_ENTRY [ ',' ] [ LIST_ENTRY ] ] */
+Pigment *tex_parse_pigment(Parser *P)
+{
+    Token kw = P->tok;
+    lang_expect(P, TOK_PIGMENT);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    lang_enter(P);
+    Pigment *p;
+    const Value *id = ident_of_kind(P, VAL_PIGMENT);
+    if (id) {
+        p = tex_copy_pigment(P, id->p.pig);
+        lang_advance(P);
+    } else {
+        p = tex_copy_pigment(P, &pigment_default);
+    }
+    if (lang_accept(P, TOK_CHECKER)) {
+        p->kind = PIG_CHECKER;
+        p->trans = NULL;
+        /* POV-Ray's default checker colours: blue, then green. */
+        p->sub[0] = solid_pigment(P, colour(0, 0, 1, 0, 0));
+        p->sub[1] = solid_pigment(P, colour(0, 1, 0, 0, 0));
+        if (P->tok.kind == TOK_PIGMENT || expr_starts(P)) {
+            p->sub[0] = list_entry(P);
+            lang_accept(P, ',');
+            if (P->tok.kind == TOK_PIGMENT || expr_starts(P))
+                p->sub[1] = list_entry(P);
+        }
+    } else if (expr_starts(P)) {
+        p->kind = PIG_SOLID;
+        p->trans = NULL;
+        p->colour = expr_colour(P);
+    }
+    for (;;) {
+        Transform t;
+        if (xform_parse_item(P, &t))
+            p = tex_transform_pigment(P, p, &t);
+        else if (P->tok.kind == '}')
+            break;
+        else
+            unexpected(P, "pigment");
+    }
+    (void)kw;
+    lang_expect_close(P, '}', "pigment", &open);
+    lang_leave(P);
+    return p;
+}
+
+/* REFLECTION = 'reflection' ( COLOUR | '{' COLOUR [ [','] COLOUR ]
+ *              { fresnel [BOOL] | falloff F | metallic [F] } '}' ) */
+static void parse_reflection(Parser *P, Finish *f)
+{
+    if (P->tok.kind != '{') {
+        f->reflection = colour_rgb(expr_colour(P));
+        f->reflection_min = f->reflection;
+        return;
+    }
+    Token open = P->tok;
+    lang_advance(P);
+    Rgb a = colour_rgb(expr_colour(P));
+    f->reflection = f->reflection_min = a;
+    lang_accept(P, ',');
+    if (expr_starts(P))
+        f->reflection = colour_rgb(expr_colour(P)); /* { min, max } */
+    for (;;) {
+        if (lang_accept(P, TOK_FRESNEL))
+            f->fresnel = expr_starts(P) ? expr_float(P) != 0.0 : true;
+        else if (lang_accept(P, TOK_FALLOFF))
+            f->reflection_falloff = expr_float(P);
+        else if (lang_accept(P, TOK_METALLIC))
+            f->reflect_metallic = expr_starts(P) ? expr_float(P) != 0.0 : true;
+        else
+            break;
+    }
+    lang_expect_close(P, '}', "reflection", &open);
+}
+
+/* FINISH = 'finish' '{' [ FINISH_IDENT ] { FINISH_ITEM } '}'
+ * FINISH_ITEM = ambient COLOUR | emission COLOUR | diffuse F | brilliance F
+ *   | phong F | phong_size F | specular F | roughness F | REFLECTION
+ *   | metallic [F] | conserve_energy [BOOL] */
+Finish *tex_parse_finish(Parser *P)
+{
+    lang_expect(P, TOK_FINISH);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    Finish *f = lang_alloc(P, sizeof *f);
+    const Value *id = ident_of_kind(P, VAL_FINISH);
+    if (id) {
+        *f = *id->p.fin;
+        lang_advance(P);
+    } else {
+        *f = finish_default;
+    }
+    for (;;) {
+        int k = P->tok.kind;
+        if (k == '}')
+            break;
+        lang_advance(P);
+        switch (k) {
+        case TOK_AMBIENT: f->ambient = colour_rgb(expr_colour(P)); break;
+        case TOK_EMISSION: f->emission = colour_rgb(expr_colour(P)); break;
+        case TOK_DIFFUSE: f->diffuse = expr_float(P); break;
+        case TOK_BRILLIANCE: f->brilliance = expr_float(P); break;
+        case TOK_PHONG: f->phong = expr_float(P); break;
+        case TOK_PHONG_SIZE: f->phong_size = expr_float(P); break;
+        case TOK_SPECULAR: f->specular = expr_float(P); break;
+        case TOK_ROUGHNESS:
+            f->roughness = expr_float(P);
+            if (f->roughness == 0.0)
+                lang_error_at(P, &P->prev, PT_ERR_PARSE, "roughness must not be zero");
+            break;
+        case TOK_REFLECTION: parse_reflection(P, f); break;
+        case TOK_METALLIC:
+            f->metallic = true;
+            f->metallic_amount = expr_starts(P) ? expr_float(P) : 1.0;
+            break;
+        case TOK_CONSERVE_ENERGY:
+            f->conserve_energy = expr_starts(P) ? expr_float(P) != 0.0 : true;
+            break;
+        default:
+            P->tok = P->prev; /* report at the offending token */
+            unexpected(P, "finish");
+        }
+    }
+    lang_expect_close(P, '}', "finish", &open);
+    return f;
+}
+
+/* Fold the texture's own transform into its pigment (so a pigment set
+ * later is not moved by it). */
+static void bake(Parser *P, Texture *t)
+{
+    if (t->trans) {
+        t->pigment = tex_transform_pigment(P, t->pigment, t->trans);
+        t->trans = NULL;
+    }
+}
+
+/* TEXTURE = 'texture' '{' [ TEXTURE_IDENT ] { PIGMENT | FINISH | TRANSFORM_ITEM } '}' */
+Texture *tex_parse_texture(Parser *P)
+{
+    lang_expect(P, TOK_TEXTURE);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    lang_enter(P);
+    Texture *t = lang_alloc(P, sizeof *t);
+    const Value *id = ident_of_kind(P, VAL_TEXTURE);
+    if (id) {
+        *t = *id->p.tex;
+        lang_advance(P);
+    } else {
+        *t = texture_default;
+    }
+    bake(P, t);
+    for (;;) {
+        Transform x;
+        if (P->tok.kind == TOK_PIGMENT)
+            t->pigment = tex_parse_pigment(P);
+        else if (P->tok.kind == TOK_FINISH)
+            t->finish = tex_parse_finish(P);
+        else if (xform_parse_item(P, &x))
+            t->pigment = tex_transform_pigment(P, t->pigment, &x);
+        else if (P->tok.kind == '}')
+            break;
+        else
+            unexpected(P, "texture");
+    }
+    lang_expect_close(P, '}', "texture", &open);
+    lang_leave(P);
+    return t;
+}
+
+/* INTERIOR = 'interior' '{' [ INTERIOR_IDENT ] { ior F } '}' */
+Interior *tex_parse_interior(Parser *P)
+{
+    lang_expect(P, TOK_INTERIOR);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    Interior *in = lang_alloc(P, sizeof *in);
+    const Value *id = ident_of_kind(P, VAL_INTERIOR);
+    if (id) {
+        *in = *id->p.inr;
+        lang_advance(P);
+    } else {
+        *in = interior_default;
+    }
+    while (P->tok.kind != '}') {
+        if (lang_accept(P, TOK_IOR))
+            in->ior = expr_float(P);
+        else
+            unexpected(P, "interior");
+    }
+    lang_expect_close(P, '}', "interior", &open);
+    return in;
+}
