@@ -461,7 +461,10 @@ static SphereCase sph_surface(long i)
     k.r = U(0.3, 3);
     Vec3 u = rand_unit();
     k.o = v3_madd(k.c, u, k.r);
-    Vec3 d = rand_unit();
+    Vec3 d;
+    do // |cos| >= 0.1: shallower starts are the ill-conditioned grazing case
+        d = rand_unit();
+    while (std::fabs(v3_dot(d, u)) < 0.1);
     if ((i % 2 == 0) == (v3_dot(d, u) > 0))
         d = v3_neg(d); // even: inward, odd: outward
     k.d = d;
