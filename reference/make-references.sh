@@ -23,6 +23,10 @@ trap 'rm -rf "$work"' EXIT
 status=0
 for scene in "$@"; do
     name=$(basename "$scene" .pov)
+    if [ -f "$(dirname "$scene")/$name.reference" ]; then
+        echo "skip  $name  (compared with reference/$(grep -v '^#' "$(dirname "$scene")/$name.reference" | head -n 1).png)"
+        continue
+    fi
     extra=""
     sw="$(dirname "$scene")/$name.switches"
     [ -f "$sw" ] && extra=$(grep -v '^#' "$sw" | tr '\n' ' ')
@@ -30,8 +34,15 @@ for scene in "$@"; do
     # shellcheck disable=SC2086  # word splitting of the switch lists is wanted
     if (cd "$work" && "$povray" $base $extra +L/usr/share/povray-3.7/include \
             "+I$name.pov" "+O$name.png" >"$name.log" 2>&1); then
-        cp "$work/$name.png" "$here/$name.png"
-        echo "ok    $name  ($base $extra)"
+        # POV-Ray stamps the render time into the PNG: keep the committed
+        # file unless its pixels changed.
+        if [ -f "$here/$name.png" ] &&
+            idiff "$here/$name.png" "$work/$name.png" >/dev/null 2>&1; then
+            echo "same  $name  ($base $extra)"
+        else
+            cp "$work/$name.png" "$here/$name.png"
+            echo "new   $name  ($base $extra)"
+        fi
     else
         echo "FAIL  $name (see below)"
         tail -n 20 "$work/$name.log"

@@ -4,6 +4,8 @@
 #
 # Usage: POVTRACE=/path/to/povtrace check-scene.sh path/to/scenes/NAME.pov
 #
+# The reference is reference/NAME.png, or reference/OTHER.png when
+# scenes/NAME.reference names OTHER (scale-invariance scenes).
 # The switches are the ones the reference was made with: the line in
 # reference/SWITCHES, then scenes/NAME.switches if present.  The comparison
 # uses OpenImageIO's idiff on the RGB channels (alpha is dropped from both
@@ -37,7 +39,13 @@ scene=$1
 name=$(basename "$scene" .pov)
 sdir=$(cd "$(dirname "$scene")" && pwd)
 top=$(dirname "$sdir")
-ref="$top/reference/$name.png"
+# scenes/NAME.reference (optional) names another scene's reference: used by
+# the scale-invariance scenes, which must look like the unscaled original.
+refname=$name
+if [ -f "$sdir/$name.reference" ]; then
+    refname=$(grep -v '^#' "$sdir/$name.reference" | grep -v '^[[:space:]]*$' | head -n 1)
+fi
+ref="$top/reference/$refname.png"
 out=conformance
 mkdir -p "$out"
 
@@ -49,6 +57,7 @@ command -v oiiotool >/dev/null 2>&1 || fail "no-oiiotool" "OpenImageIO oiiotool 
 
 base=$(grep -v '^#' "$top/reference/SWITCHES" | grep -v '^[[:space:]]*$' | head -n 1)
 extra=""
+[ -f "$sdir/$refname.switches" ] && extra=$(grep -v '^#' "$sdir/$refname.switches" | tr '\n' ' ')
 [ -f "$sdir/$name.switches" ] && extra=$(grep -v '^#' "$sdir/$name.switches" | tr '\n' ' ')
 
 bound=$DEFAULT_BOUND

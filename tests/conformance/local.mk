@@ -23,6 +23,8 @@ CONFORMANCE_SCENES = \
 	scenes/no_shadow.pov \
 	scenes/phong.pov \
 	scenes/reflection.pov \
+	scenes/scale_1e-4.pov \
+	scenes/scale_1e6.pov \
 	scenes/refraction.pov \
 	scenes/showcase.pov \
 	scenes/specular.pov \
