@@ -1,0 +1,601 @@
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+object {
+sphere { 0, 1 }
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}
+}

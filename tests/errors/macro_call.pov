@@ -1,0 +1,2 @@
+#include "colors.inc"
+#declare C = CH2RGB(120);

@@ -1,0 +1,1 @@
+camera { angle <1,2,3> }
