@@ -2,12 +2,12 @@
 # the OpenImageIO module povtrace_oiio.so, dlopen()ed on demand.
 libpovtrace_a_SOURCES += src/image/image.h src/image/encode.c \
 	src/image/png.c src/image/ppm.c src/image/write.c src/image/oiio.c \
-	src/image/oiio_module.h
+	src/image/oiio_module.h src/image/render_to_file.c
 EXTRA_DIST += src/image/oiio_module.cpp
 
 if HAVE_OIIO
 ptmod_PROGRAMS += povtrace_oiio.so
-povtrace_oiio_so_SOURCES = src/image/oiio_module.cpp src/image/oiio_module.h
+povtrace_oiio_so_SOURCES = src/image/oiio_module.cpp src/image/oiio_module.h src/image/render_to_file.c
 povtrace_oiio_so_CXXFLAGS = $(AM_CXXFLAGS) -fPIC -fvisibility=hidden $(OIIO_CFLAGS)
 povtrace_oiio_so_LDFLAGS = -shared -fPIC
 povtrace_oiio_so_LDADD = $(OIIO_LIBS)
