@@ -99,7 +99,10 @@ void pt_scene_free(PtScene *scene);
 
 /* Render into `rgba`, an array of width*height*4 floats, row 0 at the top,
  * linear light (before output gamma).  Alpha is 1 where an object was hit
- * and follows the background's transmit elsewhere. */
+ * and follows the background's transmit elsewhere.  RGB is the colour as
+ * composited over black (premultiplied by alpha), which is what POV-Ray
+ * writes without +UA; pt_image_write divides by alpha for +UA PNG/TGA/BMP
+ * (straight alpha, as POV-Ray 3.7). */
 int pt_render(PtScene *scene, const PtOptions *opt, float *rgba,
               PtStats *stats, PtError *err);
 
