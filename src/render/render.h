@@ -1,0 +1,99 @@
+/* render.h — render stage: the tracer's internal interface, shared by the
+ * camera, the shading and tracing code, the samplers and the thread driver.
+ * Nothing here is public; the public entry point is pt_render(). */
+#ifndef PT_RENDER_H
+#define PT_RENDER_H
+
+#include "povtrace.h"
+#include "scene/scene.h"
+
+/* Relative start of every secondary ray (reflected, refracted, shadow):
+ * hits closer than RENDER_TMIN_REL * (max |coordinate| of the origin + the
+ * length of the parent ray) are taken to be the surface the ray leaves.
+ * The hit point carries a rounding error of a few ulps of that scale; this
+ * margin admits it at incidence angles down to about 1e-6 rad while staying
+ * scale-free (a scene scaled by 10^k behaves the same). */
+#define RENDER_TMIN_REL 1e-9
+
+/* Deepest nesting of interiors tracked for refraction (objects inside
+ * objects); deeper nesting is treated as the innermost tracked medium. */
+#define RENDER_MAX_MEDIA 16
+
+/* Per-thread counters, summed into PtStats at the end. */
+typedef struct RenderCounters {
+    unsigned long long rays, shadow_rays, samples, tests;
+} RenderCounters;
+
+/* The media a ray is travelling in, innermost last. */
+typedef struct MediumStack {
+    const Object *obj[RENDER_MAX_MEDIA];
+    int n;
+} MediumStack;
+
+/* What the tracer needs, read-only during the render. */
+typedef struct RenderCtx {
+    const Scene *scene;
+    const PtOptions *opt;
+    int width, height;
+    MediumStack camera_media; /* interiors containing the camera */
+} RenderCtx;
+
+/* A sample: linear rgb and alpha. */
+typedef struct Sample { double r, g, b, a; } Sample;
+
+/* Camera ray through normalised screen coordinates (sx, sy), each in
+ * [-0.5, 0.5], sy upwards; world direction is unit length. */
+Ray render_camera_ray(const Camera *cam, double sx, double sy);
+
+/* Screen coordinates of image position (px, py) in pixels, (0,0) being the
+ * top-left corner of the image and (0.5,0.5) the centre of pixel (0,0). */
+Sample render_sample_at(const RenderCtx *ctx, RenderCounters *cnt, double px, double py);
+
+/* Trace a ray: colour seen along it and the fraction of the background's
+ * transparency that shows through (for alpha).  `level` starts at 1 for
+ * camera rays, `weight` at 1. */
+Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int level,
+                 double weight, const MediumStack *media, unsigned skip_flags, double *trans);
+
+/* Nearest hit with t in (tmin, +inf) among objects without any of
+ * skip_flags; false if none. */
+bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                    unsigned skip_flags, Hit *out);
+
+/* Colour of the pigment of object o at world point p (filter, transmit). */
+Colour render_pigment_at(const Object *o, Vec3 p);
+
+/* Light reaching world point p from light l through the scene, filtered by
+ * transparent objects (shadow feeler); zero if blocked.  `ldir` and `ldist`
+ * are the unit direction to the light and the distance (INFINITY for a
+ * parallel light). */
+Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
+                          Vec3 ldir, double ldist, double tmin);
+
+/* Direction (unit) and distance from p to light l. */
+void render_light_vector(const Light *l, Vec3 p, Vec3 *ldir, double *ldist);
+
+/* POV-Ray's empirical Fresnel-like weight used by metallic highlights and
+ * metallic reflection: 0 at normal incidence, 1 at grazing; cosang is the
+ * cosine of the angle to the normal. */
+double render_metallic_fresnel(double cosang);
+
+/* Sampling passes over one row y, columns [x0, x1) (sample.c). */
+double sample_diff(const Sample *a, const Sample *b, double inv_gamma);
+void sample_row_plain(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
+                      float *rgba);
+/* Centre samples of row y into row[x0..x1). */
+void sample_row_centres(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
+                        Sample *row);
+/* Method 1 output for row y from the centre samples (width-strided) and
+ * the supersampling flags. */
+void sample_row_method1(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
+                        const Sample *centres, const unsigned char *flags, float *rgba);
+/* Corner samples (x, y) for x in [x0, x1] into row[]. */
+void sample_row_corners(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
+                        Sample *row);
+/* Method 2 output for row y from the (width+1)-strided corner samples. */
+void sample_row_method2(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
+                        const Sample *corners, float *rgba);
+
+#endif /* PT_RENDER_H */

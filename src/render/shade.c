@@ -1,0 +1,117 @@
+/* shade.c — render stage: what a surface point receives: pigment lookup,
+ * light direction and fading, shadow feelers through transparent objects,
+ * and the metallic Fresnel weight. */
+#include "render/render.h"
+
+#include <float.h>
+
+#include "shapes/shapes.h"
+
+/* Evaluate a pigment at pattern-space point p. */
+static Colour pigment_eval(const Pigment *pg, Vec3 p)
+{
+    for (;;) {
+        if (pg->trans)
+            p = matrix_point(&pg->trans->inv, p);
+        if (pg->kind != PIG_CHECKER)
+            return pg->colour;
+        /* Unit cubes alternate: sub[0] where floor(x)+floor(y)+floor(z) is even. */
+        double s = floor(p.x) + floor(p.y) + floor(p.z);
+        int odd = fmod(fabs(s), 2.0) == 1.0;
+        const Pigment *next = pg->sub[odd];
+        if (!next)
+            return pigment_default.colour;
+        pg = next;
+    }
+}
+
+Colour render_pigment_at(const Object *o, Vec3 p)
+{
+    const Texture *tx = o->texture ? o->texture : &texture_default;
+    const Pigment *pg = tx->pigment ? tx->pigment : &pigment_default;
+    if (pg->kind == PIG_SOLID && !pg->trans)
+        return pg->colour;
+    if (tx->trans)
+        p = matrix_point(&tx->trans->inv, p);
+    return pigment_eval(pg, p);
+}
+
+void render_light_vector(const Light *l, Vec3 p, Vec3 *ldir, double *ldist)
+{
+    if (l->kind == LIGHT_PARALLEL) {
+        /* Light travels from pos towards point_at everywhere. */
+        *ldir = v3_norm(v3_sub(l->pos, l->point_at));
+        *ldist = INFINITY;
+        return;
+    }
+    Vec3 v = v3_sub(l->pos, p);
+    *ldist = v3_len(v);
+    *ldir = *ldist > 0 ? v3_scale(v, 1.0 / *ldist) : v3(0, 1, 0);
+}
+
+/* The shadow feeler collects every crossing of the segment (p, light) and
+ * multiplies the light by (filter * pigment + transmit) of each surface
+ * crossed, as POV-Ray 3.7 does (measured: a plane of rgbft <.7,.5,.3,.2,.3>
+ * passes .44 .40 .36 of the light).  An opaque crossing ends the search. */
+Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
+                          Vec3 ldir, double ldist, double tmin)
+{
+    Rgb lc = l->colour;
+    if (l->fade_distance > 0.0 && isfinite(ldist)) {
+        /* POV-Ray: attenuation 2 / (1 + (d / fade_distance)^fade_power). */
+        lc = rgb_scale(lc, 2.0 / (1.0 + pow(ldist / l->fade_distance, l->fade_power)));
+    }
+    if (l->shadowless)
+        return lc;
+    cnt->shadow_rays++;
+    Ray r = {p, ldir};
+    double tmax = isfinite(ldist) ? ldist : DBL_MAX;
+    const Scene *s = ctx->scene;
+    Hit buf[16];
+    HitList hl;
+    hitlist_init(&hl, buf, 16);
+    for (int i = 0; i < s->n_objects; i++) {
+        const Object *o = s->objects[i];
+        if (o->flags & OBJ_NO_SHADOW)
+            continue;
+        hl.n = 0;
+        cnt->tests++;
+        object_intersect(o, &r, tmin, tmax, &hl);
+        for (int k = 0; k < hl.n; k++) {
+            Vec3 q = v3_madd(r.o, r.d, hl.hits[k].t);
+            Colour c = render_pigment_at(hl.hits[k].obj, q);
+            if (c.f == 0.0 && c.t == 0.0) {
+                hitlist_free(&hl);
+                return rgb(0, 0, 0);
+            }
+            lc = rgb_mul(lc, rgb(c.f * c.r + c.t, c.f * c.g + c.t, c.f * c.b + c.t));
+            if (rgb_max(lc) <= 0.0) {
+                hitlist_free(&hl);
+                return rgb(0, 0, 0);
+            }
+        }
+    }
+    hitlist_free(&hl);
+    return lc;
+}
+
+/* Empirical Fresnel-like curve F(x) = A/(x - B)^2 - C of the normalised
+ * angle x = angle/(pi/2).  A and C follow from F(0) = 0 and F(1) = 1; the
+ * pole B = 1.12 was fitted to POV-Ray 3.7's metallic highlights, whose colour
+ * is light * (1 + metallic (1 - F(N.L)) (pigment - 1)): seven pixels of a
+ * lit plane (F from .0039 to .079) agree to 1e-3. */
+#define METALLIC_POLE 1.12
+
+double render_metallic_fresnel(double cosang)
+{
+    if (cosang > 1.0)
+        cosang = 1.0;
+    if (cosang < -1.0)
+        cosang = -1.0;
+    double x = fabs(acos(cosang)) / (M_PI / 2.0);
+    const double b = METALLIC_POLE;
+    const double a = 1.0 / (1.0 / ((1.0 - b) * (1.0 - b)) - 1.0 / (b * b));
+    const double c = a / (b * b);
+    double f = a / ((x - b) * (x - b)) - c;
+    return f < 0.0 ? 0.0 : f > 1.0 ? 1.0 : f;
+}

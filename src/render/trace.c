@@ -1,0 +1,243 @@
+/* trace.c — render stage: the recursive tracer.  Nearest hit over the
+ * object list, POV-Ray 3.7's local lighting (ambient, diffuse with
+ * brilliance, phong, specular, metallic highlights), reflection, and
+ * transmission with refraction by Snell's law.
+ *
+ * How a surface colour is put together (each rule measured on POV-Ray 3.7
+ * with one-feature scenes, see tests/unit/test_render.c and the report):
+ *   colour = (1 - filter - transmit) * (ambient + diffuse)
+ *          + highlights + reflection * traced(reflected ray)
+ *          + (filter * pigment + transmit) * traced(transmitted ray)
+ * A secondary ray is spawned only while level < max_trace_level and its
+ * weight exceeds adc_bailout; reflected and refracted rays go one level
+ * deeper, a ray passing straight through (no change of ior) keeps its level. */
+#include "render/render.h"
+
+#include <float.h>
+
+bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                    unsigned skip_flags, Hit *out)
+{
+    const Scene *s = ctx->scene;
+    Hit buf[16];
+    HitList hl;
+    hitlist_init(&hl, buf, 16);
+    double best = DBL_MAX;
+    bool found = false;
+    for (int i = 0; i < s->n_objects; i++) {
+        const Object *o = s->objects[i];
+        if (o->flags & skip_flags)
+            continue;
+        hl.n = 0;
+        cnt->tests++;
+        if (object_intersect(o, r, tmin, best, &hl) == 0)
+            continue;
+        for (int k = 0; k < hl.n; k++) {
+            if (hl.hits[k].t < best) {
+                best = hl.hits[k].t;
+                *out = hl.hits[k];
+                found = true;
+            }
+        }
+    }
+    hitlist_free(&hl);
+    return found;
+}
+
+/* POV-Ray's grey intensity, used as the weight of a transmitted ray
+ * (measured: the first rgbf <.5,.05,.05,.5> crossing bails out at
+ * adc_bailout .0918 = .297*.25 + .589*.025 + .114*.025). */
+static double grey(Rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
+
+static double interior_ior(const Object *o)
+{
+    return o && o->interior ? o->interior->ior : 1.0;
+}
+
+static double media_ior(const MediumStack *m)
+{
+    return m->n ? interior_ior(m->obj[m->n - 1]) : 1.0;
+}
+
+/* Media after crossing the surface of o: entering pushes o, leaving
+ * removes it wherever it is in the stack. */
+static void media_cross(MediumStack *m, const Object *o, bool entering)
+{
+    if (entering) {
+        if (m->n < RENDER_MAX_MEDIA)
+            m->obj[m->n++] = o;
+        return;
+    }
+    for (int i = m->n - 1; i >= 0; i--) {
+        if (m->obj[i] == o) {
+            for (int j = i; j + 1 < m->n; j++)
+                m->obj[j] = m->obj[j + 1];
+            m->n--;
+            return;
+        }
+    }
+}
+
+/* Local illumination at a point: ambient/diffuse part (scaled later by the
+ * opacity) and highlight part, separately. */
+static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish *fn, Colour pc,
+                        Vec3 p, Vec3 n, Vec3 d, double tmin, Rgb *diff_out, Rgb *high_out)
+{
+    const Scene *s = ctx->scene;
+    Rgb prgb = colour_rgb(pc);
+    Rgb diff = rgb_add(rgb_mul(rgb_mul(fn->ambient, s->globals.ambient_light), prgb),
+                       fn->emission);
+    Rgb high = rgb(0, 0, 0);
+    bool want_high = fn->phong > 0.0 || fn->specular > 0.0;
+    for (int i = 0; i < s->n_lights; i++) {
+        const Light *l = &s->lights[i];
+        Vec3 ld;
+        double dist;
+        render_light_vector(l, p, &ld, &dist);
+        double nl = v3_dot(n, ld);
+        if (nl <= 0.0)
+            continue;
+        if (fn->diffuse == 0.0 && !want_high)
+            continue;
+        Rgb lc = render_light_arriving(ctx, cnt, l, p, ld, dist, tmin);
+        if (lc.r == 0.0 && lc.g == 0.0 && lc.b == 0.0)
+            continue;
+        if (fn->diffuse != 0.0) {
+            double k = fn->diffuse * (fn->brilliance == 1.0 ? nl : pow(nl, fn->brilliance));
+            diff = rgb_add(diff, rgb_scale(rgb_mul(lc, prgb), k));
+        }
+        if (!want_high)
+            continue;
+        Rgb hc = lc;
+        if (fn->metallic) {
+            /* Highlight colour moves toward the pigment: 1 + m (1 - F) (P - 1). */
+            double m = fn->metallic_amount * (1.0 - render_metallic_fresnel(nl));
+            hc = rgb_mul(lc, rgb(1.0 + m * (prgb.r - 1.0), 1.0 + m * (prgb.g - 1.0),
+                                 1.0 + m * (prgb.b - 1.0)));
+        }
+        if (fn->phong > 0.0) {
+            /* Phong: (R.L)^phong_size, R the mirrored view direction. */
+            Vec3 rv = v3_madd(d, n, -2.0 * v3_dot(d, n));
+            double rl = v3_dot(rv, ld);
+            if (rl > 0.0)
+                high = rgb_add(high, rgb_scale(hc, fn->phong * pow(rl, fn->phong_size)));
+        }
+        if (fn->specular > 0.0) {
+            /* Blinn: (N.H)^(1/roughness), H halfway between L and -D. */
+            Vec3 h = v3_norm(v3_sub(ld, d));
+            double nh = v3_dot(n, h);
+            if (nh > 0.0)
+                high = rgb_add(high,
+                               rgb_scale(hc, fn->specular * pow(nh, 1.0 / fn->roughness)));
+        }
+    }
+    *diff_out = diff;
+    *high_out = high;
+}
+
+/* Reflection colour for this view: plain, variable (min..max with falloff)
+ * and metallic (tinted by the pigment). */
+static Rgb reflection_amount(const Finish *fn, Rgb prgb, double cosv)
+{
+    Rgb r = fn->reflection;
+    Rgb mn = fn->reflection_min;
+    if (mn.r != r.r || mn.g != r.g || mn.b != r.b) {
+        double k = pow(1.0 - cosv, fn->reflection_falloff);
+        r = rgb(mn.r + (r.r - mn.r) * k, mn.g + (r.g - mn.g) * k, mn.b + (r.b - mn.b) * k);
+    }
+    if (fn->reflect_metallic) {
+        double m = 1.0 - render_metallic_fresnel(cosv);
+        r = rgb_mul(r, rgb(1.0 + m * (prgb.r - 1.0), 1.0 + m * (prgb.g - 1.0),
+                           1.0 + m * (prgb.b - 1.0)));
+    }
+    return r;
+}
+
+static double ray_tmin(Vec3 p, double tparent)
+{
+    double s = fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))) + fabs(tparent);
+    return RENDER_TMIN_REL * s;
+}
+
+Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int level,
+                 double weight, const MediumStack *media, unsigned skip_flags, double *trans)
+{
+    const Scene *s = ctx->scene;
+    cnt->rays++;
+    Hit h;
+    double tmin = ray_tmin(r->o, 0.0);
+    if (!render_nearest(ctx, cnt, r, tmin, skip_flags, &h)) {
+        /* Premultiplied by alpha, as pt_render's buffer is (povtrace.h). */
+        *trans = s->background.t;
+        return rgb_scale(colour_rgb(s->background), 1.0 - s->background.t);
+    }
+    *trans = 0.0;
+    const Object *o = h.obj;
+    Vec3 p = v3_madd(r->o, r->d, h.t);
+    Vec3 n = object_normal(&h, p);
+    bool entering = v3_dot(n, r->d) < 0.0;
+    if (!entering)
+        n = v3_neg(n);
+    double cosv = -v3_dot(n, r->d);
+    double tnext = ray_tmin(p, h.t);
+
+    const Texture *tx = o->texture ? o->texture : &texture_default;
+    const Finish *fn = tx->finish ? tx->finish : &finish_default;
+    Colour pc = render_pigment_at(o, p);
+    Rgb prgb = colour_rgb(pc);
+    double opacity = 1.0 - pc.f - pc.t;
+
+    Rgb diff, high;
+    shade_local(ctx, cnt, fn, pc, p, n, r->d, tnext, &diff, &high);
+    Rgb col = rgb_add(rgb_scale(diff, opacity), high);
+
+    int mtl = s->globals.max_trace_level;
+    double adc = s->globals.adc_bailout;
+    if (level >= mtl)
+        return col;
+
+    /* Reflection. */
+    if (rgb_max(fn->reflection) > 0.0 || rgb_max(fn->reflection_min) > 0.0) {
+        Rgb ra = reflection_amount(fn, prgb, cosv);
+        double w = weight * rgb_max(ra);
+        if (w > adc) {
+            Ray rr = {p, v3_norm(v3_madd(r->d, n, 2.0 * cosv))};
+            double tr;
+            Rgb rc = render_trace(ctx, cnt, &rr, level + 1, w, media, OBJ_NO_REFLECTION, &tr);
+            col = rgb_add(col, rgb_mul(ra, rc));
+        }
+    }
+
+    /* Transmission. */
+    if (pc.f > 0.0 || pc.t > 0.0) {
+        Rgb tf = rgb(pc.f * prgb.r + pc.t, pc.f * prgb.g + pc.t, pc.f * prgb.b + pc.t);
+        double w = weight * grey(tf);
+        if (w > adc) {
+            MediumStack next = *media;
+            double n1 = media_ior(media);
+            media_cross(&next, o, entering);
+            double n2 = media_ior(&next);
+            Ray tr = {p, r->d};
+            int nlevel = level;
+            if (n1 != n2) {
+                /* Snell's law, vector form: t = eta d + (eta cos_i - cos_t) n. */
+                double eta = n1 / n2;
+                double k = 1.0 - eta * eta * (1.0 - cosv * cosv);
+                nlevel = level + 1;
+                if (k < 0.0) {
+                    /* Total internal reflection: reflect with the same weight,
+                     * staying in the current medium. */
+                    tr.d = v3_norm(v3_madd(r->d, n, 2.0 * cosv));
+                    next = *media;
+                } else {
+                    tr.d = v3_norm(v3_add(v3_scale(r->d, eta), v3_scale(n, eta * cosv - sqrt(k))));
+                }
+            }
+            double tt;
+            Rgb tc = render_trace(ctx, cnt, &tr, nlevel, w, &next, skip_flags & OBJ_NO_IMAGE, &tt);
+            col = rgb_add(col, rgb_mul(tf, tc));
+            *trans = grey(tf) * tt;
+        }
+    }
+    return col;
+}
