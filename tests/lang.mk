@@ -6,5 +6,7 @@ tests_unit_test_lexer_SOURCES = tests/unit/test_lexer.c
 tests_unit_test_lexer_LDADD = $(PT_LIBS)
 tests_unit_test_expr_SOURCES = tests/unit/test_expr.c
 tests_unit_test_expr_LDADD = $(PT_LIBS)
-TESTS += tests/unit/test_lexer tests/unit/test_expr tests/errors/run.sh tests/errors/sanity.sh
-EXTRA_DIST += tests/errors/run.sh tests/errors/sanity.sh
+TESTS += tests/unit/test_lexer tests/unit/test_expr tests/errors/run.sh tests/errors/sanity.sh \
+	tests/errors/camera.sh
+EXTRA_DIST += tests/errors/run.sh tests/errors/sanity.sh tests/errors/sanity.pov.in \
+	tests/errors/camera.sh tests/errors/camera_check.py

@@ -42,14 +42,24 @@ static void camera_look_at(Parser *P, Camera *c, Vec3 sky, Vec3 at, const Token 
 
 /* CAMERA = camera '{' [ CAMERA_IDENT ] { CAMERA_ITEM } '}'
  * CAMERA_ITEM = perspective | orthographic | location V | look_at V
- *   | direction V | up V | right V | sky V | angle F | TRANSFORM_ITEM */
+ *   | direction V | up V | right V | sky V | angle F | TRANSFORM_ITEM
+ *
+ * As POV-Ray 3.7 does (checked against its renders), the items are only
+ * collected while parsing; at the closing brace `angle` sets the
+ * direction length from the final right vector, then `look_at` re-orients
+ * the vectors using the final sky, then the transforms are applied. */
 void item_parse_camera(Parser *P, Camera *cam)
 {
     lang_expect(P, TOK_CAMERA);
     Token open = P->tok;
     lang_expect(P, '{');
     Camera c = *cam;
-    Vec3 sky = v3(0, 1, 0);
+    Vec3 sky = v3(0, 1, 0), look_at = v3(0, 0, 0);
+    bool has_look_at = false;
+    Token look_tok = open;
+    double angle = 0.0;
+    Transform xf;
+    transform_identity(&xf);
     if (P->tok.kind == TOK_IDENT) {
         Binding *b = sym_lookup(&P->tok);
         if (!b)
@@ -66,10 +76,7 @@ void item_parse_camera(Parser *P, Camera *cam)
         if (it.kind == '}')
             break;
         if (xform_parse_item(P, &t)) {
-            c.location = matrix_point(&t.fwd, c.location);
-            c.direction = matrix_dir(&t.fwd, c.direction);
-            c.up = matrix_dir(&t.fwd, c.up);
-            c.right = matrix_dir(&t.fwd, c.right);
+            transform_compose(&xf, &t);
             continue;
         }
         lang_advance(P);
@@ -81,23 +88,35 @@ void item_parse_camera(Parser *P, Camera *cam)
         case TOK_UP: c.up = expr_vector(P); break;
         case TOK_RIGHT: c.right = expr_vector(P); break;
         case TOK_SKY: sky = expr_vector(P); break;
-        case TOK_LOOK_AT: camera_look_at(P, &c, sky, expr_vector(P), &it); break;
+        case TOK_LOOK_AT:
+            look_tok = it;
+            look_at = expr_vector(P);
+            has_look_at = true;
+            break;
         case TOK_ANGLE: {
             Token at = P->tok;
-            double a = expr_float(P);
-            if (a <= 0.0 || a >= 180.0)
+            angle = expr_float(P);
+            if (angle <= 0.0 || angle >= 180.0)
                 lang_error_at(P, &at, PT_ERR_PARSE, "camera angle must be between 0 and 180");
-            /* The direction length that makes the image width span `a` degrees. */
-            if (c.kind == CAM_PERSPECTIVE) {
-                double len = 0.5 * v3_len(c.right) / tan(a * M_PI / 360.0);
-                c.direction = v3_scale(v3_norm(c.direction), len);
-            }
             break;
         }
         default:
             P->tok = it;
             unexpected(P, "camera");
         }
+    }
+    if (angle > 0.0 && c.kind == CAM_PERSPECTIVE) {
+        /* The direction length that makes the image width span `angle` degrees. */
+        double len = 0.5 * v3_len(c.right) / tan(angle * M_PI / 360.0);
+        c.direction = v3_scale(v3_norm(c.direction), len);
+    }
+    if (has_look_at)
+        camera_look_at(P, &c, sky, look_at, &look_tok);
+    if (!transform_is_identity(&xf)) {
+        c.location = matrix_point(&xf.fwd, c.location);
+        c.direction = matrix_dir(&xf.fwd, c.direction);
+        c.up = matrix_dir(&xf.fwd, c.up);
+        c.right = matrix_dir(&xf.fwd, c.right);
     }
     lang_expect_close(P, '}', "camera", &open);
     *cam = c;
