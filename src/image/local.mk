@@ -7,7 +7,7 @@ EXTRA_DIST += src/image/oiio_module.cpp
 
 if HAVE_OIIO
 ptmod_PROGRAMS += povtrace_oiio.so
-povtrace_oiio_so_SOURCES = src/image/oiio_module.cpp src/image/oiio_module.h src/image/render_to_file.c
+povtrace_oiio_so_SOURCES = src/image/oiio_module.cpp src/image/oiio_module.h
 povtrace_oiio_so_CXXFLAGS = $(AM_CXXFLAGS) -fPIC -fvisibility=hidden $(OIIO_CFLAGS)
 povtrace_oiio_so_LDFLAGS = -shared -fPIC
 povtrace_oiio_so_LDADD = $(OIIO_LIBS)

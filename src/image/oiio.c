@@ -51,14 +51,22 @@ static const char *format_label(PtFormat fmt)
     }
 }
 
+/* Why a module file that exists could not be loaded (dlerror's text), so
+ * the user is told about a broken module rather than a missing one. */
+static char module_load_failure[512];
+
 /* Try to open `path` and find the entry point; NULL if either fails. */
 static PtOiioWriteFn module_try(const char *path)
 {
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     void *sym;
     PtOiioWriteFn fn;
-    if (!h)
+    if (!h) {
+        if (access(path, F_OK) == 0 && !module_load_failure[0])
+            snprintf(module_load_failure, sizeof module_load_failure, " (%s could not be loaded: %s)",
+                     path, dlerror());
         return NULL;
+    }
     sym = dlsym(h, PT_OIIO_ENTRY_NAME);
     if (!sym) {
         dlclose(h);
@@ -199,10 +207,10 @@ int image_write_oiio(const char *path, PtFormat fmt, const float *rgba,
     if (!fn) {
         image_error(err, PT_ERR_UNSUPPORTED,
                     "povtrace: error: %s output needs the OpenImageIO module "
-                    "%s, which was not found (looked in %s).  Build povtrace "
+                    "%s, which was not found (looked in %s)%s.  Build povtrace "
                     "with OpenImageIO installed (Debian package "
                     "libopenimageio-dev), or write PNG (+FN) or PPM (+FP).",
-                    format_label(fmt), PT_OIIO_MODULE_FILE, where);
+                    format_label(fmt), PT_OIIO_MODULE_FILE, where, module_load_failure);
         return PT_ERR_UNSUPPORTED;
     }
     memset(&img, 0, sizeof img);
