@@ -108,7 +108,9 @@ int pt_render(PtScene *scene, const PtOptions *opt, float *rgba,
 
 /* The scene's working gamma (POV-Ray's assumed_gamma as in force for the
  * scene's #version: 1.0 for a 3.7 scene that does not set it).  The render
- * buffer holds values in that space. */
+ * buffer holds values in that space.  0.0 means a pre-3.7 scene without
+ * assumed_gamma: POV-Ray then does no gamma handling, and the values are
+ * written to the file as they are. */
 double pt_scene_working_gamma(const PtScene *scene);
 
 /* Write a float RGBA buffer (values in a space of gamma `working_gamma`,

@@ -27,7 +27,7 @@ void image_encoder_init(ImageEncoder *enc, double working_gamma,
         bits = 8;
     if (bits > 16)
         bits = 16;
-    enc->working_gamma = working_gamma > 0.0 ? working_gamma : 1.0;
+    enc->working_gamma = working_gamma; /* 0: no gamma handling (legacy scene) */
     enc->file_gamma = opt->file_gamma;
     enc->maxval = (1u << bits) - 1u;
     enc->alpha = opt->output_alpha != 0;
@@ -46,7 +46,9 @@ double image_encode_value(const ImageEncoder *enc, double v)
     double e;
     if (!(v > 0.0)) /* also catches NaN */
         return 0.0;
-    if (enc->file_gamma <= 0.0) {
+    if (enc->working_gamma <= 0.0) {
+        e = v; /* legacy scene: values go to the file unconverted */
+    } else if (enc->file_gamma <= 0.0) {
         double lin = enc->working_gamma == 1.0 ? v : pow(v, enc->working_gamma);
         e = lin >= 1.0 ? 1.0 : srgb_encode(lin);
     } else if (fabs(enc->file_gamma - enc->working_gamma) < GAMMA_SAME_EPS) {

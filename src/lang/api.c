@@ -12,7 +12,6 @@
 /* Working gamma as POV-Ray 3.7 decides it: assumed_gamma when given; else
  * 1.0 for a scene declaring #version 3.7 or later; else the legacy
  * behaviour (no gamma handling), which is the display gamma 2.2. */
-#define LEGACY_WORKING_GAMMA 2.2
 
 static double now_seconds(void)
 {
@@ -70,7 +69,7 @@ static int parse(const char *name, const char *text, size_t len, const PtOptions
     else if (P->version_set && s->globals.version >= 3.7)
         ps->working_gamma = 1.0;
     else
-        ps->working_gamma = LEGACY_WORKING_GAMMA;
+        ps->working_gamma = 0.0; /* pre-3.7 scene: no gamma handling at all */
     release(P);
     pt_free(P);
     ps->scene = s;
