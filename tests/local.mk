@@ -5,3 +5,4 @@ include $(srcdir)/tests/render.mk
 include $(srcdir)/tests/cli.mk
 include $(srcdir)/tests/conformance/local.mk
 include $(srcdir)/tests/cgal/local.mk
+include $(srcdir)/tests/prims.mk
