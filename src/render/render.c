@@ -17,16 +17,27 @@
 /* Most threads started for one render. */
 #define RENDER_MAX_THREADS 256
 
-typedef enum PassKind { PASS_PLAIN, PASS_CENTRES, PASS_METHOD1, PASS_CORNERS, PASS_METHOD2 } PassKind;
+/* Method 1 bookkeeping per pixel. */
+enum { M1_HAVE_GRID = 1, M1_DONE = 2 };
+
+/* POV-Ray 3.7 renders in square blocks of this many pixels (its default
+ * Render_Block_Size); method 1's decisions are made within a block. */
+#define RENDER_BLOCK 32
+
+typedef enum PassKind { PASS_PLAIN, PASS_CENTRES, PASS_BLOCKS, PASS_CORNERS, PASS_METHOD2 } PassKind;
 
 typedef struct Pass {
     const RenderCtx *ctx;
     PassKind kind;
-    int y0, y1, x0, x1; /* rows [y0, y1), columns [x0, x1) */
+    int y0, y1, x0, x1; /* the window: rows [y0, y1), columns [x0, x1) */
+    int jobs;           /* rows (or blocks) of this pass */
     atomic_int next;
     float *rgba;
     Sample *samples;           /* centres (w-strided) or corners ((w+1)-strided) */
-    const unsigned char *flags;
+    Sample *grid;              /* method 1: supersampled values (w-strided) */
+    Sample *val;               /* method 1: current pixel values (w-strided) */
+    unsigned char *flags;      /* method 1: M1_* bits */
+    int bw;                    /* method 1: blocks per block row */
 } Pass;
 
 typedef struct Worker {
@@ -34,8 +45,12 @@ typedef struct Worker {
     RenderCounters cnt;
 } Worker;
 
-static void pass_row(Pass *p, RenderCounters *cnt, int y)
+static void method1_block(Pass *p, RenderCounters *cnt, int blk);
+
+/* Job j of pass p: row y0 + j, or block j. */
+static void pass_job(Pass *p, RenderCounters *cnt, int j)
 {
+    int y = p->y0 + j;
     const RenderCtx *c = p->ctx;
     size_t w = (size_t)c->width;
     switch (p->kind) {
@@ -45,8 +60,8 @@ static void pass_row(Pass *p, RenderCounters *cnt, int y)
     case PASS_CENTRES:
         sample_row_centres(c, cnt, y, p->x0, p->x1, p->samples + (size_t)y * w);
         break;
-    case PASS_METHOD1:
-        sample_row_method1(c, cnt, y, p->x0, p->x1, p->samples, p->flags, p->rgba);
+    case PASS_BLOCKS:
+        method1_block(p, cnt, j);
         break;
     case PASS_CORNERS:
         sample_row_corners(c, cnt, y, p->x0, p->x1, p->samples + (size_t)y * (w + 1));
@@ -62,10 +77,10 @@ static void *worker_main(void *arg)
     Worker *wk = arg;
     Pass *p = wk->pass;
     for (;;) {
-        int y = p->y0 + atomic_fetch_add(&p->next, 1);
-        if (y >= p->y1)
+        int j = atomic_fetch_add(&p->next, 1);
+        if (j >= p->jobs)
             break;
-        pass_row(p, &wk->cnt, y);
+        pass_job(p, &wk->cnt, j);
     }
     return NULL;
 }
@@ -110,23 +125,73 @@ static int fail(PtError *err, int code, const char *msg)
     return code;
 }
 
-/* Method 1 flags: a pixel and its left/upper neighbour are both marked when
- * their gamma-adjusted colours differ by at least the threshold. */
-static void method1_flags(const RenderCtx *c, const Sample *cen, unsigned char *fl, int x0,
-                          int x1, int y0, int y1)
+/* Value of pixel i once supersampled, tracing it now if the parallel pass
+ * did not. */
+static Sample method1_grid(const RenderCtx *c, RenderCounters *cnt, Pass *p, size_t i)
 {
+    if (!(p->flags[i] & M1_HAVE_GRID)) {
+        int x = (int)(i % (size_t)c->width), y = (int)(i / (size_t)c->width);
+        p->grid[i] = sample_pixel_grid(c, cnt, x, y, p->samples[i]);
+        p->flags[i] |= M1_HAVE_GRID;
+    }
+    return p->grid[i];
+}
+
+/* The method 1 decision for block `blk`, as POV-Ray 3.7 makes it.  The
+ * image (render window) is cut into RENDER_BLOCK-square blocks, each
+ * scanned row by row.  Pixel p's centre sample is compared (gamma-adjusted
+ * sum of |dr|+|dg|+|db|, against the threshold) with its left and upper
+ * neighbours: inside the block with their current value, which is already
+ * the supersampled one if that neighbour was supersampled before; outside
+ * the block with their centre sample.  On a difference p is supersampled,
+ * and so is that neighbour if it lies in the block and was not yet.
+ * Fitted on two 160x120 scenes by simulating the rule on POV-Ray's own
+ * centre and supersampled images: it reproduces POV-Ray's +A output but for
+ * 2 of 19200 pixels (+A0.1 +R4) and 11 (+A0.3 +R3); without blocks 5 and
+ * 43, comparing centres only 205 and 392.  Blocks read only centre samples
+ * of other blocks, so they run in parallel and the image does not depend
+ * on the thread count. */
+static void method1_block(Pass *p, RenderCounters *cnt, int blk)
+{
+    const RenderCtx *c = p->ctx;
     size_t w = (size_t)c->width;
     double ig = c->opt->aa_gamma > 0.0 ? 1.0 / c->opt->aa_gamma : 1.0;
     double thr = c->opt->aa_threshold;
-    for (int y = y0; y < y1; y++) {
-        for (int x = x0; x < x1; x++) {
+    int bx0 = p->x0 + (blk % p->bw) * RENDER_BLOCK, by0 = p->y0 + (blk / p->bw) * RENDER_BLOCK;
+    int bx1 = bx0 + RENDER_BLOCK < p->x1 ? bx0 + RENDER_BLOCK : p->x1;
+    int by1 = by0 + RENDER_BLOCK < p->y1 ? by0 + RENDER_BLOCK : p->y1;
+    Sample *val = p->val;
+    for (int y = by0; y < by1; y++) {
+        for (int x = bx0; x < bx1; x++) {
             size_t i = (size_t)y * w + (size_t)x;
-            if (x > x0 && sample_diff(&cen[i], &cen[i - 1], ig) >= thr)
-                fl[i] = fl[i - 1] = 1;
-            if (y > y0 && sample_diff(&cen[i], &cen[i - w], ig) >= thr)
-                fl[i] = fl[i - w] = 1;
+            const Sample *cp = &p->samples[i];
+            bool ss = false;
+            for (int k = 0; k < 2; k++) {
+                bool exists = k == 0 ? x > p->x0 : y > p->y0;
+                if (!exists)
+                    continue;
+                size_t j = k == 0 ? i - 1 : i - w;
+                bool inside = k == 0 ? x > bx0 : y > by0;
+                const Sample *ref = inside ? &val[j] : &p->samples[j];
+                if (sample_diff(cp, ref, ig) < thr)
+                    continue;
+                ss = true;
+                if (inside && !(p->flags[j] & M1_DONE)) {
+                    val[j] = method1_grid(c, cnt, p, j);
+                    p->flags[j] |= M1_DONE;
+                }
+            }
+            if (ss) {
+                val[i] = method1_grid(c, cnt, p, i);
+                p->flags[i] |= M1_DONE;
+            } else {
+                val[i] = *cp;
+            }
         }
     }
+    for (int y = by0; y < by1; y++)
+        for (int x = bx0; x < bx1; x++)
+            sample_put(p->rgba, c->width, x, y, val[(size_t)y * w + (size_t)x]);
 }
 
 static void camera_media(RenderCtx *c)
@@ -178,7 +243,7 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
     double t1 = now_seconds();
 
     int rc = PT_OK;
-    Pass p = {.ctx = &ctx, .y0 = y0, .y1 = y1, .x0 = x0, .x1 = x1, .rgba = rgba};
+    Pass p = {.ctx = &ctx, .y0 = y0, .y1 = y1, .x0 = x0, .x1 = x1, .jobs = y1 - y0, .rgba = rgba};
     if (!opt->antialias) {
         p.kind = PASS_PLAIN;
         run_pass(&p, wk, nt);
@@ -189,28 +254,38 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         } else {
             p.samples = cor;
             p.kind = PASS_CORNERS;
-            p.y1 = y1 + 1; /* corner rows y0..y1 inclusive */
+            p.jobs = y1 - y0 + 1; /* corner rows y0..y1 inclusive */
             run_pass(&p, wk, nt);
-            p.y1 = y1;
+            p.jobs = y1 - y0;
             p.kind = PASS_METHOD2;
             run_pass(&p, wk, nt);
             pt_free(cor);
         }
     } else {
-        Sample *cen = pt_malloc((size_t)w * (size_t)h * sizeof *cen);
-        unsigned char *fl = pt_calloc((size_t)w * (size_t)h, 1);
-        if (!cen || !fl) {
+        size_t np = (size_t)w * (size_t)h;
+        Sample *cen = pt_malloc(np * sizeof *cen);
+        Sample *grid = pt_malloc(np * sizeof *grid);
+        Sample *val = pt_malloc(np * sizeof *val);
+        unsigned char *fl = pt_calloc(np, 1);
+        if (!cen || !grid || !val || !fl) {
             rc = fail(err, PT_ERR_NOMEM, "out of memory");
         } else {
             p.samples = cen;
+            p.grid = grid;
+            p.flags = fl;
+            p.val = val;
             p.kind = PASS_CENTRES;
             run_pass(&p, wk, nt);
-            method1_flags(&ctx, cen, fl, x0, x1, y0, y1);
-            p.flags = fl;
-            p.kind = PASS_METHOD1;
+            /* Blocks are the jobs of the second pass. */
+            p.bw = (x1 - x0 + RENDER_BLOCK - 1) / RENDER_BLOCK;
+            int bh = (y1 - y0 + RENDER_BLOCK - 1) / RENDER_BLOCK;
+            p.kind = PASS_BLOCKS;
+            p.jobs = p.bw * bh;
             run_pass(&p, wk, nt);
         }
         pt_free(cen);
+        pt_free(grid);
+        pt_free(val);
         pt_free(fl);
     }
     double t2 = now_seconds();

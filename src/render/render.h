@@ -85,10 +85,10 @@ void sample_row_plain(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, 
 /* Centre samples of row y into row[x0..x1). */
 void sample_row_centres(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
                         Sample *row);
-/* Method 1 output for row y from the centre samples (width-strided) and
- * the supersampling flags. */
-void sample_row_method1(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
-                        const Sample *centres, const unsigned char *flags, float *rgba);
+/* Method 1 supersampled value of pixel (x, y) with centre sample c. */
+Sample sample_pixel_grid(const RenderCtx *ctx, RenderCounters *cnt, int x, int y, Sample c);
+/* Store s as pixel (x, y) of a w-wide RGBA float buffer. */
+void sample_put(float *rgba, int w, int x, int y, Sample s);
 /* Corner samples (x, y) for x in [x0, x1] into row[]. */
 void sample_row_corners(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
                         Sample *row);

@@ -5,12 +5,11 @@
  *
  * Behaviour measured against POV-Ray 3.7 (-J, edge scenes swept across one
  * pixel):
- *  method 1: one sample at each pixel centre; a pixel whose gamma-adjusted
- *    colour differs from its left or upper neighbour by at least the
- *    threshold (sum of |dr|+|dg|+|db|), and that neighbour, are
- *    supersampled on a depth x depth grid at ((i + 0.5)/depth) of the pixel;
- *    the result is the mean of the centre sample and the grid (+R3 over a
- *    2/3-covered pixel gives 7/10);
+ *  method 1: one sample at each pixel centre; a supersampled pixel is the
+ *    mean of its centre sample and a depth x depth grid at (i + 0.5)/depth
+ *    of the pixel (+R3 over a 2/3-covered pixel gives 7/10; +R4 steps at
+ *    1/8, 3/8, 1/2, 5/8, 7/8); which pixels are supersampled is decided in
+ *    render.c (method1_resolve);
  *  method 2: samples at pixel corners; a square whose four corners differ by
  *    more than the threshold is split in four, at most depth-1 times; a leaf
  *    is the mean of its corners (+AM2 +R2 over a .3-covered pixel gives .75).
@@ -47,7 +46,7 @@ double sample_diff(const Sample *a, const Sample *b, double inv_gamma)
            fabs(aa_channel(a->b, inv_gamma) - aa_channel(b->b, inv_gamma));
 }
 
-static void put(float *rgba, int w, int x, int y, Sample s)
+void sample_put(float *rgba, int w, int x, int y, Sample s)
 {
     float *p = rgba + ((size_t)y * (size_t)w + (size_t)x) * 4;
     p[0] = (float)s.r;
@@ -67,42 +66,36 @@ void sample_row_plain(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, 
                       float *rgba)
 {
     for (int x = x0; x < x1; x++)
-        put(rgba, ctx->width, x, y, render_sample_at(ctx, cnt, x + 0.5, y + 0.5));
+        sample_put(rgba, ctx->width, x, y, render_sample_at(ctx, cnt, x + 0.5, y + 0.5));
 }
 
-/* Method 1, second pass: write row y, supersampling the flagged pixels. */
-void sample_row_method1(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
-                        const Sample *centres, const unsigned char *flags, float *rgba)
+/* Method 1: the supersampled value of pixel (x, y): the mean of its
+ * centre sample c and a depth x depth grid.  A pure function of the pixel
+ * (jitter is a hash of its position), so it may be computed early, in any
+ * thread. */
+Sample sample_pixel_grid(const RenderCtx *ctx, RenderCounters *cnt, int x, int y, Sample c)
 {
-    int w = ctx->width, n = ctx->opt->aa_depth < 1 ? 1 : ctx->opt->aa_depth;
+    int n = ctx->opt->aa_depth < 1 ? 1 : ctx->opt->aa_depth;
     bool jit = ctx->opt->jitter && ctx->opt->jitter_amount > 0.0;
-    for (int x = x0; x < x1; x++) {
-        Sample c = centres[(size_t)y * (size_t)w + (size_t)x];
-        if (!flags[(size_t)y * (size_t)w + (size_t)x]) {
-            put(rgba, w, x, y, c);
-            continue;
-        }
-        Sample acc = c;
-        for (int j = 0; j < n; j++) {
-            for (int i = 0; i < n; i++) {
-                double ox = (i + 0.5) / n, oy = (j + 0.5) / n;
-                if (jit) {
-                    uint64_t id = (uint64_t)(j * n + i);
-                    ox += ctx->opt->jitter_amount * jitter_hash((uint64_t)x, (uint64_t)y, id) / n;
-                    oy += ctx->opt->jitter_amount *
-                          jitter_hash((uint64_t)y, (uint64_t)x, id + 1000) / n;
-                }
-                Sample s = render_sample_at(ctx, cnt, x + ox, y + oy);
-                acc.r += s.r;
-                acc.g += s.g;
-                acc.b += s.b;
-                acc.a += s.a;
+    Sample acc = c;
+    for (int j = 0; j < n; j++) {
+        for (int i = 0; i < n; i++) {
+            double ox = (i + 0.5) / n, oy = (j + 0.5) / n;
+            if (jit) {
+                uint64_t id = (uint64_t)(j * n + i);
+                ox += ctx->opt->jitter_amount * jitter_hash((uint64_t)x, (uint64_t)y, id) / n;
+                oy += ctx->opt->jitter_amount * jitter_hash((uint64_t)y, (uint64_t)x, id + 1000) / n;
             }
+            Sample s = render_sample_at(ctx, cnt, x + ox, y + oy);
+            acc.r += s.r;
+            acc.g += s.g;
+            acc.b += s.b;
+            acc.a += s.a;
         }
-        double k = 1.0 / (n * n + 1);
-        Sample m = {acc.r * k, acc.g * k, acc.b * k, acc.a * k};
-        put(rgba, w, x, y, m);
     }
+    double k = 1.0 / (n * n + 1);
+    Sample m = {acc.r * k, acc.g * k, acc.b * k, acc.a * k};
+    return m;
 }
 
 /* Mean of the square with corners c[0] (top-left), c[1] (top-right),
@@ -161,7 +154,7 @@ void sample_row_method2(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0
         Sample c[4] = {corners[(size_t)y * cw + (size_t)x], corners[(size_t)y * cw + (size_t)x + 1],
                        corners[((size_t)y + 1) * cw + (size_t)x],
                        corners[((size_t)y + 1) * cw + (size_t)x + 1]};
-        put(rgba, w, x, y, subdivide(ctx, cnt, x, y, 1.0, c, depth, inv_gamma));
+        sample_put(rgba, w, x, y, subdivide(ctx, cnt, x, y, 1.0, c, depth, inv_gamma));
     }
 }
 

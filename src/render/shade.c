@@ -7,6 +7,19 @@
 
 #include "shapes/shapes.h"
 
+/* A pattern coordinate this close to an integer, relative to its size, is
+ * taken to be on it: surfaces lying on a checker boundary (the plane y = -1)
+ * then show one colour instead of rounding noise, the side POV-Ray shows. */
+#define CHECKER_SNAP_REL 1e-9
+
+static double checker_floor(double v)
+{
+    double r = nearbyint(v);
+    if (fabs(v - r) <= CHECKER_SNAP_REL * fmax(1.0, fabs(v)))
+        return r;
+    return floor(v);
+}
+
 /* Evaluate a pigment at pattern-space point p. */
 static Colour pigment_eval(const Pigment *pg, Vec3 p)
 {
@@ -16,7 +29,7 @@ static Colour pigment_eval(const Pigment *pg, Vec3 p)
         if (pg->kind != PIG_CHECKER)
             return pg->colour;
         /* Unit cubes alternate: sub[0] where floor(x)+floor(y)+floor(z) is even. */
-        double s = floor(p.x) + floor(p.y) + floor(p.z);
+        double s = checker_floor(p.x) + checker_floor(p.y) + checker_floor(p.z);
         int odd = fmod(fabs(s), 2.0) == 1.0;
         const Pigment *next = pg->sub[odd];
         if (!next)
