@@ -17,6 +17,7 @@ CONFORMANCE_SCENES = \
 	scenes/expressions.pov \
 	scenes/filtered_shadows.pov \
 	scenes/gamma_36.pov \
+	scenes/gamma_assumed22.pov \
 	scenes/gamma_default.pov \
 	scenes/lights.pov \
 	scenes/max_trace_level.pov \
