@@ -1,1 +1,7 @@
-# tests/unit/local.mk
+# tests/unit/local.mk — unit tests of math and shapes (owner: render)
+check_PROGRAMS += tests/unit/test_vec tests/unit/test_shapes
+tests_unit_test_vec_SOURCES = tests/unit/test_vec.c
+tests_unit_test_vec_LDADD = $(PT_LIBS)
+tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c
+tests_unit_test_shapes_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_vec tests/unit/test_shapes
