@@ -1,0 +1,272 @@
+/* test_render.c — tests of the render stage (src/render) on scenes built in
+ * C: the lighting formulas measured on POV-Ray 3.7 (see the report and
+ * src/render/trace.c), evaluated here by hand for pixels whose geometry is
+ * exact; shadows; filtered shadows; background and alpha for misses;
+ * reflection and trace-level cut-off; bit-identical images for 1 and 2
+ * threads with and without anti-aliasing; statistics. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "povtrace.h"
+#include "scene/ptscene.h"
+#include "scene/scene.h"
+
+static int failures, checks;
+
+static void check(int ok, const char *what)
+{
+    checks++;
+    if (!ok) {
+        failures++;
+        printf("FAIL: %s\n", what);
+    }
+}
+
+/* |a - b| within float rounding of the buffer. */
+static int close_to(double a, double b) { return fabs(a - b) <= 1e-6 * fmax(1.0, fabs(b)); }
+
+/* Camera at the origin looking along +z, square image, right = up = 1. */
+static Scene *base_scene(void)
+{
+    Scene *s = scene_new();
+    if (!s)
+        exit(77);
+    s->camera.location = v3(0, 0, 0);
+    s->camera.direction = v3(0, 0, 1);
+    s->camera.up = v3(0, 1, 0);
+    s->camera.right = v3(1, 0, 0);
+    return s;
+}
+
+static Texture *make_texture(Scene *s, Colour c, Finish f)
+{
+    Pigment *pg = arena_alloc(&s->arena, sizeof *pg);
+    Finish *fn = arena_alloc(&s->arena, sizeof *fn);
+    Texture *tx = arena_alloc(&s->arena, sizeof *tx);
+    pg->kind = PIG_SOLID;
+    pg->colour = c;
+    *fn = f;
+    tx->pigment = pg;
+    tx->finish = fn;
+    return tx;
+}
+
+static float *render(Scene *s, int w, int h, int threads, int aa, int method, PtStats *st)
+{
+    PtScene ps = {.scene = s, .working_gamma = 1.0};
+    PtOptions o;
+    pt_options_default(&o);
+    o.width = w;
+    o.height = h;
+    o.threads = threads;
+    o.antialias = aa;
+    o.aa_method = method;
+    o.aa_threshold = 0.1;
+    float *buf = malloc((size_t)w * (size_t)h * 4 * sizeof *buf);
+    PtError err;
+    PtStats local;
+    if (!buf || pt_render(&ps, &o, buf, st ? st : &local, &err) != PT_OK) {
+        printf("render failed: %s\n", buf ? err.text : "no memory");
+        exit(1);
+    }
+    return buf;
+}
+
+static const float *px(const float *b, int w, int x, int y) { return b + ((size_t)y * (size_t)w + (size_t)x) * 4; }
+
+/* A lit sphere seen head-on: the centre pixel of an odd-sized image looks
+ * straight down +z, so N = L = -D and N.L = R.L = N.H = 1.  Colour =
+ * ambient*P + diffuse*P*Lc + phong*Lc + specular*Lc (measured POV-Ray
+ * formulas with all the cosines 1). */
+static void test_head_on(void)
+{
+    Scene *s = base_scene();
+    Finish f = finish_default;
+    f.phong = 0.25;
+    f.specular = 0.125;
+    Object *sp = sphere_new(&s->arena, v3(0, 0, 5), 1);
+    sp->texture = make_texture(s, colour(0.8, 0.5, 0.25, 0, 0), f);
+    scene_add_object(s, sp);
+    Light l = {.kind = LIGHT_POINT, .pos = v3(0, 0, 0), .colour = rgb(1, 0.5, 0.25)};
+    scene_add_light(s, &l);
+    PtStats st;
+    float *b = render(s, 11, 11, 1, 0, 1, &st);
+    const float *c = px(b, 11, 5, 5);
+    double P[3] = {0.8, 0.5, 0.25}, L[3] = {1, 0.5, 0.25};
+    int ok = 1;
+    for (int k = 0; k < 3; k++)
+        ok &= close_to(c[k], 0.1 * P[k] + 0.6 * P[k] * L[k] + 0.25 * L[k] + 0.125 * L[k]);
+    check(ok, "head-on lit sphere: ambient + diffuse + phong + specular");
+    check(c[3] == 1.0f, "hit pixel has alpha 1");
+    /* Corner pixel misses: default background is black with transmit 1. */
+    const float *m = px(b, 11, 0, 0);
+    check(m[0] == 0 && m[1] == 0 && m[2] == 0 && m[3] == 0, "miss: background black, alpha 0");
+    check(st.samples == 121 && st.rays >= 121 && st.shadow_rays > 0 && st.intersection_tests >= 121,
+          "stats counted");
+    free(b);
+
+    /* Brilliance 2 and a light off-axis: the centre point (0,0,4) with
+     * the light at (0,3,0): L = (0,3,-4)/5, N.L = 0.8, diffuse 0.6*0.8^2. */
+    s->lights[0].pos = v3(0, 3, 0);
+    s->lights[0].colour = rgb(1, 1, 1);
+    Finish *fn = (Finish *)sp->texture->finish;
+    fn->phong = fn->specular = 0;
+    fn->brilliance = 2;
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    c = px(b, 11, 5, 5);
+    check(close_to(c[0], 0.1 * 0.8 + 0.6 * 0.64 * 0.8), "brilliance: (N.L)^2");
+    free(b);
+    /* Fading: distance 5, fade_distance 2.5, power 2 -> 2/(1+4) = 0.4. */
+    fn->brilliance = 1;
+    s->lights[0].fade_distance = 2.5;
+    s->lights[0].fade_power = 2;
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    c = px(b, 11, 5, 5);
+    check(close_to(c[0], 0.1 * 0.8 + 0.6 * 0.8 * 0.8 * 0.4), "light fading 2/(1+(d/fd)^fp)");
+    free(b);
+    scene_free(s);
+}
+
+/* Shadows: a plane z = 10 facing the camera, lit by a light at the camera;
+ * a sphere on the line of sight to the centre blocks it (ambient only), a
+ * no_shadow sphere does not, a filtering sphere passes (f*P + t) per
+ * surface crossed (two surfaces). */
+static void test_shadows(void)
+{
+    Scene *s = base_scene();
+    Object *pl = plane_new(&s->arena, v3(0, 0, -1), -10);
+    pl->texture = make_texture(s, colour(1, 1, 1, 0, 0), finish_default);
+    scene_add_object(s, pl);
+    Object *sp = sphere_new(&s->arena, v3(0, 0, 5), 1);
+    sp->flags |= OBJ_NO_IMAGE;
+    scene_add_object(s, sp);
+    Light l = {.kind = LIGHT_POINT, .pos = v3(0, 0, 0), .colour = rgb(1, 1, 1)};
+    scene_add_light(s, &l);
+    float *b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 5, 5)[0], 0.1), "shadowed: ambient only");
+    free(b);
+    sp->flags |= OBJ_NO_SHADOW;
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 5, 5)[0], 0.7), "no_shadow object casts none");
+    free(b);
+    sp->flags &= ~(unsigned)OBJ_NO_SHADOW;
+    sp->texture = make_texture(s, colour(0.5, 1, 1, 0.5, 0.25), finish_default);
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    /* red: (0.5*0.5 + 0.25)^2 = 0.25; green: (0.5 + 0.25)^2 = 0.5625. */
+    check(close_to(px(b, 11, 5, 5)[0], 0.1 + 0.6 * 0.25) && close_to(px(b, 11, 5, 5)[1], 0.1 + 0.6 * 0.5625),
+          "filtered shadow: (f*P + t) per surface");
+    free(b);
+    scene_free(s);
+}
+
+/* Transparency and reflection on the centre pixel.  A plane z = 2 of
+ * rgbt <.5,.5,.5,.5>, ambient 1 (no lights) in front of a plane z = 4 of
+ * colour 0.2: (1 - t)*0.5 + t*0.2 = 0.35.  Then a mirror pair with
+ * reflection 0.5 and max_trace_level n: n surfaces contribute. */
+static void test_transmit_reflect(void)
+{
+    Scene *s = base_scene();
+    Finish amb = finish_default;
+    amb.ambient = rgb(1, 1, 1);
+    amb.diffuse = 0;
+    Object *a = plane_new(&s->arena, v3(0, 0, -1), -2);
+    a->texture = make_texture(s, colour(0.5, 0.5, 0.5, 0, 0.5), amb);
+    Object *bk = plane_new(&s->arena, v3(0, 0, -1), -4);
+    bk->texture = make_texture(s, colour(0.2, 0.2, 0.2, 0, 0), amb);
+    scene_add_object(s, a);
+    scene_add_object(s, bk);
+    float *b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 5, 5)[0], 0.35), "transmit: (1-t)*local + t*behind");
+    free(b);
+    scene_free(s);
+
+    s = base_scene();
+    Finish mir = amb;
+    mir.reflection = mir.reflection_min = rgb(0.5, 0.5, 0.5);
+    Object *m1 = plane_new(&s->arena, v3(0, 0, -1), -1);
+    m1->texture = make_texture(s, colour(0.5, 0.5, 0.5, 0, 0), mir);
+    Object *m2 = plane_new(&s->arena, v3(0, 0, 1), -1); /* z = -1, behind the camera */
+    m2->texture = m1->texture;
+    scene_add_object(s, m1);
+    scene_add_object(s, m2);
+    s->globals.adc_bailout = 0;
+    for (int n = 1; n <= 4; n++) {
+        s->globals.max_trace_level = n;
+        b = render(s, 11, 11, 1, 0, 1, NULL);
+        /* 0.5 + 0.25 + ... (n terms) = 1 - 0.5^n */
+        char what[64];
+        snprintf(what, sizeof what, "mirrors: max_trace_level %d -> %d surfaces", n, n);
+        check(close_to(px(b, 11, 5, 5)[0], 1 - pow(0.5, n)), what);
+        free(b);
+    }
+    /* adc_bailout 0.1: rays of weight 1, .5, .25, .125 traced, 1/16 not. */
+    s->globals.max_trace_level = 20;
+    s->globals.adc_bailout = 0.1;
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 5, 5)[0], 1 - pow(0.5, 4)), "adc_bailout stops at weight <= 0.1");
+    free(b);
+    scene_free(s);
+}
+
+/* Threads and anti-aliasing: the same image bit for bit. */
+static void test_threads(void)
+{
+    Scene *s = base_scene();
+    s->camera.location = v3(0, 1, -6);
+    Object *pl = plane_new(&s->arena, v3(0, 1, 0), -1);
+    Pigment *ck = arena_alloc(&s->arena, sizeof *ck);
+    Pigment *p0 = arena_alloc(&s->arena, sizeof *p0), *p1 = arena_alloc(&s->arena, sizeof *p1);
+    p0->colour = colour(1, 1, 1, 0, 0);
+    p1->colour = colour(0.1, 0.2, 0.6, 0, 0);
+    ck->kind = PIG_CHECKER;
+    ck->sub[0] = p0;
+    ck->sub[1] = p1;
+    Texture *tx = arena_alloc(&s->arena, sizeof *tx);
+    tx->pigment = ck;
+    tx->finish = &finish_default;
+    pl->texture = tx;
+    scene_add_object(s, pl);
+    Object *sp = sphere_new(&s->arena, v3(0, 0.2, 0), 1);
+    Finish f = finish_default;
+    f.reflection = f.reflection_min = rgb(0.3, 0.3, 0.3);
+    f.phong = 0.8;
+    sp->texture = make_texture(s, colour(0.9, 0.4, 0.2, 0.3, 0.2), f);
+    Interior *in = arena_alloc(&s->arena, sizeof *in);
+    in->ior = 1.5;
+    sp->interior = in;
+    scene_add_object(s, sp);
+    Light l = {.kind = LIGHT_POINT, .pos = v3(3, 5, -4), .colour = rgb(1, 1, 1)};
+    scene_add_light(s, &l);
+    int w = 64, h = 48;
+    for (int mode = 0; mode < 3; mode++) {
+        int aa = mode > 0, method = mode == 2 ? 2 : 1;
+        PtStats s1, s2;
+        float *a = render(s, w, h, 1, aa, method, &s1);
+        float *b = render(s, w, h, 2, aa, method, &s2);
+        float *c = render(s, w, h, 5, aa, method, NULL);
+        char what[80];
+        snprintf(what, sizeof what, "1, 2 and 5 threads bit-identical (%s)",
+                 mode == 0 ? "no AA" : mode == 1 ? "AA method 1" : "AA method 2");
+        check(memcmp(a, b, (size_t)w * h * 4 * sizeof *a) == 0 &&
+                  memcmp(a, c, (size_t)w * h * 4 * sizeof *a) == 0, what);
+        if (aa)
+            check(s1.samples > (unsigned long long)w * h && s1.samples == s2.samples,
+                  "anti-aliasing adds the same samples whatever the threads");
+        free(a);
+        free(b);
+        free(c);
+    }
+    scene_free(s);
+}
+
+int main(void)
+{
+    test_head_on();
+    test_shadows();
+    test_transmit_reflect();
+    test_threads();
+    printf("test_render: %d checks, %d failures\n", checks, failures);
+    return failures ? 1 : 0;
+}
