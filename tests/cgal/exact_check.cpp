@@ -58,9 +58,10 @@
 #include <string>
 #include <vector>
 
-// arena.h has no extern "C" of its own; include it as C first (its guard
-// then makes scene.h's include of it a no-op).
+// arena.h and matrix.h have no extern "C" of their own; include them as C
+// first (their guards then make scene.h's includes of them no-ops).
 extern "C" {
+#include "math/matrix.h"
 #include "scene/arena.h"
 }
 #include "scene/scene.h"
@@ -134,21 +135,53 @@ static void ref_add_root(Ref &R, const Root &rt)
         R.roots.push_back(rt);
 }
 
+// The ray in object space, exactly: for a transformed object, the world ray
+// mapped by the object's stored inverse matrix in rational arithmetic (the
+// object povtrace intersects is exactly that matrix applied to the
+// primitive).  od, dd: the same rounded, for scale estimates only.
+struct QRay {
+    Q o[3], d[3];
+    Vec3 od, dd;
+};
+
+static QRay qray_make(Vec3 o, Vec3 d, const Transform *T)
+{
+    QRay q;
+    const double ow[3] = {o.x, o.y, o.z}, dw[3] = {d.x, d.y, d.z};
+    for (int i = 0; i < 3; i++) {
+        if (!T) {
+            q.o[i] = qv(ow[i]);
+            q.d[i] = qv(dw[i]);
+            continue;
+        }
+        q.o[i] = qv(T->inv.m[i][3]);
+        q.d[i] = Q(0);
+        for (int j = 0; j < 3; j++) {
+            q.o[i] += qv(T->inv.m[i][j]) * qv(ow[j]);
+            q.d[i] += qv(T->inv.m[i][j]) * qv(dw[j]);
+        }
+    }
+    q.od = v3(CGAL::to_double(q.o[0]), CGAL::to_double(q.o[1]), CGAL::to_double(q.o[2]));
+    q.dd = v3(CGAL::to_double(q.d[0]), CGAL::to_double(q.d[1]), CGAL::to_double(q.d[2]));
+    return q;
+}
+
 // ---- sphere -----------------------------------------------------------------
 
 // Exact roots of |o + t d - c|^2 = r^2.
-static Ref sphere_ref(Vec3 o, Vec3 d, Vec3 c, double r)
+static Ref sphere_ref(const QRay &qr, Vec3 c, double r)
 {
     Ref R;
+    Vec3 o = qr.od, d = qr.dd;
     // A root near t = 0 is ~ -c/(2b): c carries an error of a few ulps of L^2,
     // so its position is uncertain by ~eps L^2 / |b| (capped, see TBAND_CAP).
     Vec3 l = v3_sub(o, c);
     double L = maxabs3(o) + maxabs3(c) + std::fabs(r);
     double bd = std::fabs(v3_dot(l, d));
     R.tband = BAND_T * L / v3_len(d) * std::min(TBAND_CAP, L * v3_len(d) / std::max(bd, 1e-300));
-    Q lx = qv(o.x) - qv(c.x), ly = qv(o.y) - qv(c.y), lz = qv(o.z) - qv(c.z);
-    Q a = qdot(d, d);
-    Q b = qv(d.x) * lx + qv(d.y) * ly + qv(d.z) * lz;
+    Q lx = qr.o[0] - qv(c.x), ly = qr.o[1] - qv(c.y), lz = qr.o[2] - qv(c.z);
+    Q a = qr.d[0] * qr.d[0] + qr.d[1] * qr.d[1] + qr.d[2] * qr.d[2];
+    Q b = qr.d[0] * lx + qr.d[1] * ly + qr.d[2] * lz;
     Q cc = lx * lx + ly * ly + lz * lz - qv(r) * qv(r);
     Q D = b * b - a * cc;
     Q mag = b * b + CGAL::abs(a * cc);
@@ -184,10 +217,12 @@ static Ref sphere_ref(Vec3 o, Vec3 d, Vec3 c, double r)
         dd_from_mpfr(ts[k], &rt.hi, &rt.lo);
         // exact normal direction (o + t d - c), rounded
         double nn[3];
-        const double oc[3] = {o.x, o.y, o.z}, dc[3] = {d.x, d.y, d.z}, cc3[3] = {c.x, c.y, c.z};
+        const double cc3[3] = {c.x, c.y, c.z};
         for (int i = 0; i < 3; i++) {
-            mpfr_mul_d(tmp, ts[k], dc[i], MPFR_RNDN);
-            mpfr_add_d(tmp, tmp, oc[i], MPFR_RNDN);
+            mpfr_from_q(mb, qr.d[i]); // mb, mc are free by now
+            mpfr_from_q(mc, qr.o[i]);
+            mpfr_mul(tmp, ts[k], mb, MPFR_RNDN);
+            mpfr_add(tmp, tmp, mc, MPFR_RNDN);
             mpfr_sub_d(tmp, tmp, cc3[i], MPFR_RNDN);
             nn[i] = mpfr_get_d(tmp, MPFR_RNDN);
         }
@@ -203,23 +238,30 @@ static Ref sphere_ref(Vec3 o, Vec3 d, Vec3 c, double r)
 
 // ---- plane ------------------------------------------------------------------
 
-static Ref plane_ref(Vec3 o, Vec3 d, Vec3 n, double dist)
+static Ref plane_ref(const QRay &qr, Vec3 n, double dist)
 {
     Ref R;
+    Vec3 o = qr.od, d = qr.dd;
+    const double n3[3] = {n.x, n.y, n.z};
+    Q dn(0), no(0), dd(0);
+    for (int i = 0; i < 3; i++) {
+        dn += qv(n3[i]) * qr.d[i];
+        no += qv(n3[i]) * qr.o[i];
+        dd += qr.d[i] * qr.d[i];
+    }
     // t = (dist - n.o)/(n.d): the numerator is known to ~eps L, so a root
     // near 0 is uncertain by ~eps L / |n.d|.
     double L = maxabs3(o) + std::fabs(dist);
     double dnd = std::fabs(v3_dot(n, d));
     R.tband = BAND_T * L / v3_len(d) * std::min(TBAND_CAP, v3_len(d) / std::max(dnd, 1e-300));
-    Q dn = qdot(n, d);
-    Q bb = Q(BAND_PAR) * Q(BAND_PAR) * qdot(n, n) * qdot(d, d);
+    Q bb = Q(BAND_PAR) * Q(BAND_PAR) * qdot(n, n) * dd;
     // An exactly parallel ray (n.d == 0) is decidable: no crossing, unless
     // the ray lies in the plane.
-    if (CGAL::sign(dn) != 0 ? dn * dn <= bb : qdot(n, o) == qv(dist))
+    if (CGAL::sign(dn) != 0 ? dn * dn <= bb : no == qv(dist))
         R.band = true;
     if (CGAL::sign(dn) == 0)
         return R; // parallel (or in the plane): no crossing
-    Q t = (qv(dist) - qdot(n, o)) / dn;
+    Q t = (qv(dist) - no) / dn;
     Root rt;
     dd_from_q(t, &rt.hi, &rt.lo);
     rt.n = v3_norm(n);
@@ -233,10 +275,11 @@ static Ref plane_ref(Vec3 o, Vec3 d, Vec3 n, double dist)
 static const Vec3 BOX_N[6] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
 
 // Exact closed-box slab intersection; faces numbered 2*axis + (hi side).
-static Ref box_ref(Vec3 o, Vec3 d, Vec3 lo, Vec3 hi)
+static Ref box_ref(const QRay &qr, Vec3 lo, Vec3 hi)
 {
     Ref R;
-    double o3[3] = {o.x, o.y, o.z}, d3[3] = {d.x, d.y, d.z};
+    Vec3 o = qr.od, d = qr.dd;
+    double d3[3] = {d.x, d.y, d.z};
     // A slab parameter (lo_i - o_i)/d_i is uncertain by ~eps L / |d_i|.
     double L = maxabs3(o) + maxabs3(lo) + maxabs3(hi), dmin = 0;
     for (int i = 0; i < 3; i++)
@@ -250,13 +293,13 @@ static Ref box_ref(Vec3 o, Vec3 d, Vec3 lo, Vec3 hi)
     bool used[3] = {false, false, false};
     unsigned fn = 0, ff = 0;
     for (int i = 0; i < 3; i++) {
-        if (d3[i] == 0.0) {
-            if (o3[i] < lo3[i] || o3[i] > hi3[i])
+        if (CGAL::sign(qr.d[i]) == 0) {
+            if (qr.o[i] < qv(lo3[i]) || qr.o[i] > qv(hi3[i]))
                 return R;
             continue;
         }
-        Q t0 = (qv(lo3[i]) - qv(o3[i])) / qv(d3[i]);
-        Q t1 = (qv(hi3[i]) - qv(o3[i])) / qv(d3[i]);
+        Q t0 = (qv(lo3[i]) - qr.o[i]) / qr.d[i];
+        Q t1 = (qv(hi3[i]) - qr.o[i]) / qr.d[i];
         unsigned f0 = 1u << (2 * i), f1 = 1u << (2 * i + 1);
         if (t0 > t1) {
             std::swap(t0, t1);
@@ -293,7 +336,7 @@ static Ref box_ref(Vec3 o, Vec3 d, Vec3 lo, Vec3 hi)
         if (!used[i])
             continue;
         double tol = BAND_BOX * (L / std::fabs(d3[i]));
-        bool neg = d3[i] < 0;
+        bool neg = CGAL::sign(qr.d[i]) < 0;
         unsigned fa = 1u << (2 * i + (neg ? 1 : 0)), fb = 1u << (2 * i + (neg ? 0 : 1));
         if (CGAL::to_double(CGAL::abs(ts[i][0] - tn)) <= tol + BAND_BOX * std::fabs(CGAL::to_double(tn)))
             fn |= fa;
@@ -321,6 +364,11 @@ static double angle_between(Vec3 a, Vec3 b)
 }
 
 // Intersect with povtrace and compare with the exact answer; update st.
+static Vec3 world_normal(const Transform *T, Vec3 n)
+{
+    return T ? v3_norm(matrix_normal(&T->inv, n)) : n;
+}
+
 static void check_ray(const Object *obj, Vec3 o, Vec3 d, const Ref &R, Stats &st)
 {
     st.rays++;
@@ -364,9 +412,9 @@ static void check_ray(const Object *obj, Vec3 o, Vec3 d, const Ref &R, Stats &st
             ang = M_PI;
             for (int f = 0; f < 6; f++)
                 if (r.faces & (1u << f))
-                    ang = std::min(ang, angle_between(n, BOX_N[f]));
+                    ang = std::min(ang, angle_between(n, world_normal(obj->trans, BOX_N[f])));
         } else {
-            ang = angle_between(n, r.n);
+            ang = angle_between(n, world_normal(obj->trans, r.n));
         }
         if (getenv("EXACT_DEBUG") && dt > 1e-9)
             fprintf(stderr, "%s/%s o=(%.17g,%.17g,%.17g) d=(%.17g,%.17g,%.17g) k=%zu t=%.17g exact=%.17g tband=%g nroots=%zu\n",
@@ -676,6 +724,29 @@ static BoxCase bx_surface(long i)
     return k;
 }
 
+// ---- transformed objects ----------------------------------------------------------
+
+// A random affine transform as a scene writes it: scale (non-uniform, s times
+// 0.2..5 per axis), then rotate (any angles), then translate (s times -3..3).
+static Transform rand_xform(double s)
+{
+    Transform a, b, c;
+    transform_scale(&a, v3(s * U(0.2, 5), s * U(0.2, 5), s * U(0.2, 5)));
+    transform_rotate(&b, v3(U(-180, 180), U(-180, 180), U(-180, 180)));
+    transform_compose(&a, &b);
+    transform_translate(&c, v3_scale(rand_in(v3(-3, -3, -3), v3(3, 3, 3)), s));
+    transform_compose(&a, &c);
+    return a;
+}
+
+// The object-space ray (o, d) carried to world space through obj's forward
+// matrix (rounded, as a scene's camera ray would be), direction unit length.
+static void world_ray(const Object *obj, Vec3 *o, Vec3 *d)
+{
+    *o = matrix_point(&obj->trans->fwd, *o);
+    *d = v3_norm(matrix_dir(&obj->trans->fwd, *d));
+}
+
 // ---- driver -------------------------------------------------------------------
 
 template <class G> struct Family { const char *name; bool ordinary, needs_hits; long n; G gen; };
@@ -700,7 +771,7 @@ int main()
             Object *obj = sphere_new(&arena, k.c, k.r);
             if (!obj) { fprintf(stderr, "out of memory\n"); return 99; }
             const Sphere *s = (const Sphere *)obj; // exact data as stored
-            check_ray(obj, k.o, k.d, sphere_ref(k.o, k.d, s->centre, s->radius), st);
+            check_ray(obj, k.o, k.d, sphere_ref(qray_make(k.o, k.d, NULL), s->centre, s->radius), st);
         }
         all.push_back(st);
         arena_free(&arena);
@@ -719,7 +790,7 @@ int main()
             Object *obj = plane_new(&arena, k.n, k.dist);
             if (!obj) { fprintf(stderr, "out of memory\n"); return 99; }
             const Plane *p = (const Plane *)obj;
-            check_ray(obj, k.o, k.d, plane_ref(k.o, k.d, p->normal, p->dist), st);
+            check_ray(obj, k.o, k.d, plane_ref(qray_make(k.o, k.d, NULL), p->normal, p->dist), st);
         }
         all.push_back(st);
         arena_free(&arena);
@@ -739,11 +810,50 @@ int main()
             Object *obj = box_new(&arena, k.lo, k.hi);
             if (!obj) { fprintf(stderr, "out of memory\n"); return 99; }
             const Box *b = (const Box *)obj;
-            check_ray(obj, k.o, k.d, box_ref(k.o, k.d, b->lo, b->hi), st);
+            check_ray(obj, k.o, k.d, box_ref(qray_make(k.o, k.d, NULL), b->lo, b->hi), st);
         }
         all.push_back(st);
         arena_free(&arena);
         arena_init(&arena);
+    }
+    // Transformed primitives: object_intersect maps the world ray by the
+    // stored inverse; the exact reference maps it by the same matrix exactly.
+    const double xs[3] = {1, 1e-4, 1e4};
+    const char *xname[3] = {"xform", "xform_1e-4", "xform_1e4"};
+    for (int prim = 0; prim < 3; prim++) {
+        for (int si = 0; si < 3; si++) {
+            Stats st{prim == 0 ? "sphere" : prim == 1 ? "plane" : "box", xname[si], true, true};
+            for (long i = 0; i < 20000; i++) {
+                Transform T = rand_xform(xs[si]);
+                Object *obj;
+                Vec3 o, d;
+                if (prim == 0) {
+                    SphereCase k = sph_random(i);
+                    obj = sphere_new(&arena, k.c, k.r);
+                    o = k.o, d = k.d;
+                } else if (prim == 1) {
+                    PlaneCase k = pl_random(i);
+                    obj = plane_new(&arena, k.n, k.dist);
+                    o = k.o, d = k.d;
+                } else {
+                    BoxCase k = bx_random(i);
+                    obj = box_new(&arena, k.lo, k.hi);
+                    o = k.o, d = k.d;
+                }
+                if (!obj) { fprintf(stderr, "out of memory\n"); return 99; }
+                object_transform(&arena, obj, &T);
+                if (!obj->trans) { fprintf(stderr, "object_transform set no transform\n"); return 99; }
+                world_ray(obj, &o, &d);
+                QRay q = qray_make(o, d, obj->trans);
+                Ref R = prim == 0   ? sphere_ref(q, ((const Sphere *)obj)->centre, ((const Sphere *)obj)->radius)
+                        : prim == 1 ? plane_ref(q, ((const Plane *)obj)->normal, ((const Plane *)obj)->dist)
+                                    : box_ref(q, ((const Box *)obj)->lo, ((const Box *)obj)->hi);
+                check_ray(obj, o, d, R, st);
+            }
+            all.push_back(st);
+            arena_free(&arena);
+            arena_init(&arena);
+        }
     }
     arena_free(&arena);
 
