@@ -109,7 +109,7 @@ static Sample subdivide(const RenderCtx *ctx, RenderCounters *cnt, double px, do
     if (depth > 0) {
         for (int i = 0; i < 4 && !split; i++)
             for (int j = i + 1; j < 4 && !split; j++)
-                split = sample_diff(&c[i], &c[j], inv_gamma) > thr;
+                split = sample_diff(&c[i], &c[j], inv_gamma) >= thr;
     }
     if (!split) {
         Sample m = {(c[0].r + c[1].r + c[2].r + c[3].r) * 0.25,
