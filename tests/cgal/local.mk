@@ -3,7 +3,7 @@
 if HAVE_CGAL
 check_PROGRAMS += tests/cgal/exact_check
 TESTS += tests/cgal/exact_check
-tests_cgal_exact_check_SOURCES = tests/cgal/exact_check.cpp
+tests_cgal_exact_check_SOURCES = tests/cgal/exact_check.cpp tests/cgal/exact.h \
+	tests/cgal/exact_ref.cpp tests/cgal/exact_rays.cpp
 tests_cgal_exact_check_LDADD = $(PT_LIBS) -lmpfr -lgmp
 endif
-EXTRA_DIST += tests/cgal/exact_check.cpp
