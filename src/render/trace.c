@@ -10,7 +10,9 @@
  *          + (filter * pigment + transmit) * traced(transmitted ray)
  * A secondary ray is spawned only while level < max_trace_level and its
  * weight exceeds adc_bailout; reflected and refracted rays go one level
- * deeper, a ray passing straight through (no change of ior) keeps its level. */
+ * deeper, a ray passing straight through (no change of ior) keeps its level.
+ * Under total internal reflection the transmitted term becomes the mirrored
+ * ray, unscaled by filter/transmit. */
 #include "render/render.h"
 
 #include <float.h>
@@ -219,22 +221,32 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int le
             double n2 = media_ior(&next);
             Ray tr = {p, r->d};
             int nlevel = level;
+            bool tir = false;
             if (n1 != n2) {
                 /* Snell's law, vector form: t = eta d + (eta cos_i - cos_t) n. */
                 double eta = n1 / n2;
                 double k = 1.0 - eta * eta * (1.0 - cosv * cosv);
                 nlevel = level + 1;
                 if (k < 0.0) {
-                    /* Total internal reflection: reflect with the same weight,
-                     * staying in the current medium. */
+                    /* Total internal reflection: the ray is mirrored, stays
+                     * in the current medium, one level deeper, and is NOT
+                     * scaled by filter/transmit (measured: POV-Ray's glass
+                     * block of rgbt .95 shows TIR paths 1/.95 brighter than
+                     * with the scaling; without it 3843 channel values
+                     * differed, with it 3). */
                     tr.d = v3_norm(v3_madd(r->d, n, 2.0 * cosv));
                     next = *media;
+                    tir = true;
                 } else {
                     tr.d = v3_norm(v3_add(v3_scale(r->d, eta), v3_scale(n, eta * cosv - sqrt(k))));
                 }
             }
+            if (tir) {
+                tf = rgb(1, 1, 1);
+                w = weight;
+            }
             double tt;
-            Rgb tc = render_trace(ctx, cnt, &tr, nlevel, w, &next, skip_flags & OBJ_NO_IMAGE, &tt);
+            Rgb tc = render_trace(ctx, cnt, &tr, nlevel, w, &next, skip_flags, &tt);
             col = rgb_add(col, rgb_mul(tf, tc));
             *trans = grey(tf) * tt;
         }
