@@ -87,8 +87,10 @@ static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish 
 {
     const Scene *s = ctx->scene;
     Rgb prgb = colour_rgb(pc);
-    Rgb diff = rgb_add(rgb_mul(rgb_mul(fn->ambient, s->globals.ambient_light), prgb),
-                       fn->emission);
+    /* (ambient * ambient_light + emission) * pigment (measured: emission .4 on
+     * rgb .5 gives .2; ambient_light scales only ambient). */
+    Rgb diff = rgb_mul(rgb_add(rgb_mul(fn->ambient, s->globals.ambient_light), fn->emission),
+                       prgb);
     Rgb high = rgb(0, 0, 0);
     bool want_high = fn->phong > 0.0 || fn->specular > 0.0;
     for (int i = 0; i < s->n_lights; i++) {
