@@ -141,12 +141,32 @@ static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish 
 
 /* Reflection colour for this view: plain, variable (min..max with falloff)
  * and metallic (tinted by the pigment). */
-static Rgb reflection_amount(const Finish *fn, Rgb prgb, double cosv)
+/* Unpolarised Fresnel reflectance of a dielectric boundary for a ray
+ * arriving at cosine cosi, eta = n_from / n_to (1 under total internal
+ * reflection); the mean of the s and p Fresnel equations (Born & Wolf,
+ * Principles of Optics, 1.5.2). */
+static double fresnel_dielectric(double cosi, double eta)
+{
+    double sin2t = eta * eta * (1.0 - cosi * cosi);
+    if (sin2t >= 1.0)
+        return 1.0;
+    double cost = sqrt(1.0 - sin2t);
+    double rs = (eta * cosi - cost) / (eta * cosi + cost);
+    double rp = (cosi - eta * cost) / (cosi + eta * cost);
+    return 0.5 * (rs * rs + rp * rp);
+}
+
+/* eta: n_from / n_to across this surface, for `fresnel`.  Variable
+ * reflection is min + (max - min) * k with k = (1 - cos)^falloff, or the
+ * Fresnel reflectance with `fresnel` (measured on POV-Ray 3.7: reflection
+ * {.1, .8 fresnel} on ior 1.5 at cos .8645 gives .1291 = .1 + .7 * .04156). */
+static Rgb reflection_amount(const Finish *fn, Rgb prgb, double cosv, double eta)
 {
     Rgb r = fn->reflection;
     Rgb mn = fn->reflection_min;
-    if (mn.r != r.r || mn.g != r.g || mn.b != r.b) {
-        double k = pow(1.0 - cosv, fn->reflection_falloff);
+    if (fn->fresnel || mn.r != r.r || mn.g != r.g || mn.b != r.b) {
+        double k = fn->fresnel ? fresnel_dielectric(cosv, eta)
+                               : pow(1.0 - cosv, fn->reflection_falloff);
         r = rgb(mn.r + (r.r - mn.r) * k, mn.g + (r.g - mn.g) * k, mn.b + (r.b - mn.b) * k);
     }
     if (fn->reflect_metallic) {
@@ -202,7 +222,13 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int le
 
     /* Reflection. */
     if (rgb_max(fn->reflection) > 0.0 || rgb_max(fn->reflection_min) > 0.0) {
-        Rgb ra = reflection_amount(fn, prgb, cosv);
+        double eta = 1.0;
+        if (fn->fresnel) {
+            MediumStack after = *media;
+            media_cross(&after, o, entering);
+            eta = media_ior(media) / media_ior(&after);
+        }
+        Rgb ra = reflection_amount(fn, prgb, cosv, eta);
         double w = weight * rgb_max(ra);
         if (w > adc) {
             Ray rr = {p, v3_norm(v3_madd(r->d, n, 2.0 * cosv))};

@@ -180,6 +180,12 @@ static void test_transmit_reflect(void)
     float *b = render(s, 11, 11, 1, 0, 1, NULL);
     check(close_to(px(b, 11, 5, 5)[0], 0.35), "transmit: (1-t)*local + t*behind");
     free(b);
+    /* Emission is multiplied by the pigment and by the opacity:
+     * (1 - .5) * (ambient 1 + emission .4) * .5 + .5 * .2 = 0.45. */
+    ((Finish *)a->texture->finish)->emission = rgb(0.4, 0.4, 0.4);
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 5, 5)[0], 0.45), "emission * pigment * opacity");
+    free(b);
     scene_free(s);
 
     s = base_scene();
@@ -200,6 +206,27 @@ static void test_transmit_reflect(void)
         snprintf(what, sizeof what, "mirrors: max_trace_level %d -> %d surfaces", n, n);
         check(close_to(px(b, 11, 5, 5)[0], 1 - pow(0.5, n)), what);
         free(b);
+    }
+    /* Fresnel reflection at normal incidence on ior 1.5:
+     * ((1.5 - 1)/(1.5 + 1))^2 = 0.04; the far mirror is made a plain white
+     * emitter.  reflection {0.1, 0.8 fresnel}: 0.1 + 0.7 * 0.04. */
+    {
+        Finish fr = amb;
+        fr.ambient = rgb(0, 0, 0);
+        fr.reflection = rgb(0.8, 0.8, 0.8);
+        fr.reflection_min = rgb(0.1, 0.1, 0.1);
+        fr.fresnel = true;
+        Interior *glass = arena_alloc(&s->arena, sizeof *glass);
+        glass->ior = 1.5;
+        m1->texture = make_texture(s, colour(0, 0, 0, 0, 0), fr);
+        m1->interior = glass;
+        m2->texture = make_texture(s, colour(1, 1, 1, 0, 0), amb);
+        s->globals.max_trace_level = 5;
+        b = render(s, 11, 11, 1, 0, 1, NULL);
+        check(close_to(px(b, 11, 5, 5)[0], 0.1 + 0.7 * 0.04), "fresnel reflection at normal incidence");
+        free(b);
+        m1->texture = m2->texture = make_texture(s, colour(0.5, 0.5, 0.5, 0, 0), mir);
+        m1->interior = NULL;
     }
     /* adc_bailout 0.1: rays of weight 1, .5, .25, .125 traced, 1/16 not. */
     s->globals.max_trace_level = 20;
