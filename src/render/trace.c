@@ -101,7 +101,7 @@ static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish 
         double nl = v3_dot(n, ld);
         if (nl <= 0.0)
             continue;
-        if (fn->diffuse == 0.0 && !want_high)
+        if (fn->diffuse == 0.0 && (!want_high || l->shadowless))
             continue;
         Rgb lc = render_light_arriving(ctx, cnt, l, p, ld, dist, tmin);
         if (lc.r == 0.0 && lc.g == 0.0 && lc.b == 0.0)
@@ -110,7 +110,9 @@ static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish 
             double k = fn->diffuse * (fn->brilliance == 1.0 ? nl : pow(nl, fn->brilliance));
             diff = rgb_add(diff, rgb_scale(rgb_mul(lc, prgb), k));
         }
-        if (!want_high)
+        /* Shadowless lights cause no highlights (manual 3.4.4.1.6; measured:
+         * a shadowless light's specular spot on glass is absent). */
+        if (!want_high || l->shadowless)
             continue;
         Rgb hc = lc;
         if (fn->metallic) {

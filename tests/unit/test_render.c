@@ -100,6 +100,18 @@ static void test_head_on(void)
         ok &= close_to(c[k], 0.1 * P[k] + 0.6 * P[k] * L[k] + 0.25 * L[k] + 0.125 * L[k]);
     check(ok, "head-on lit sphere: ambient + diffuse + phong + specular");
     check(c[3] == 1.0f, "hit pixel has alpha 1");
+    free(b);
+    /* A shadowless light lights diffusely but causes no highlights. */
+    s->lights[0].shadowless = true;
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    c = px(b, 11, 5, 5);
+    ok = 1;
+    for (int k = 0; k < 3; k++)
+        ok &= close_to(c[k], 0.1 * P[k] + 0.6 * P[k] * L[k]);
+    check(ok, "shadowless light: no phong or specular");
+    s->lights[0].shadowless = false;
+    free(b);
+    b = render(s, 11, 11, 1, 0, 1, &st);
     /* Corner pixel misses: default background is black with transmit 1. */
     const float *m = px(b, 11, 0, 0);
     check(m[0] == 0 && m[1] == 0 && m[2] == 0 && m[3] == 0, "miss: background black, alpha 0");
