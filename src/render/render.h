@@ -45,13 +45,17 @@ typedef struct Sample { double r, g, b, a; } Sample;
  * [-0.5, 0.5], sy upwards; world direction is unit length. */
 Ray render_camera_ray(const Camera *cam, double sx, double sy);
 
-/* Screen coordinates of image position (px, py) in pixels, (0,0) being the
- * top-left corner of the image and (0.5,0.5) the centre of pixel (0,0). */
+/* Trace the camera ray through image position (px, py) in pixels, (0,0)
+ * being the top-left corner of the image and (0.5,0.5) the centre of pixel
+ * (0,0); returns its colour (premultiplied) and alpha. */
 Sample render_sample_at(const RenderCtx *ctx, RenderCounters *cnt, double px, double py);
 
-/* Trace a ray: colour seen along it and the fraction of the background's
- * transparency that shows through (for alpha).  `level` starts at 1 for
- * camera rays, `weight` at 1. */
+/* Trace a ray: returns the colour seen along it and sets *trans to the
+ * fraction of the background that shows through (alpha = 1 - *trans).
+ * `level` starts at 1 for camera rays, `weight` at 1; `media` are the
+ * interiors the ray travels in; objects with any of skip_flags are
+ * invisible to it (OBJ_NO_IMAGE for camera rays, OBJ_NO_REFLECTION for
+ * reflected ones). */
 Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int level,
                  double weight, const MediumStack *media, unsigned skip_flags, double *trans);
 

@@ -5,7 +5,6 @@
 
 #include <float.h>
 
-#include "shapes/shapes.h"
 
 /* A pattern coordinate this close to an integer, relative to its size, is
  * taken to be on it: surfaces lying on a checker boundary (the plane y = -1)
