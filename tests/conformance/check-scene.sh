@@ -14,6 +14,9 @@
 # so that, on 8-bit data, a difference of exactly 2/255 is never counted by
 # float rounding and 3/255 always is.
 #
+# Channels: 8-bit PNGs as the references are (+FN8); the IHDR is read
+# directly.
+#
 # Prints one table row:  ROW: scene rms psnr %off bound verdict
 # Passes (exit 0) iff %off <= 1, or <= the bound in scenes/NAME.bound (first
 # non-comment line: a percentage; the comment lines must give the reason).
@@ -80,21 +83,34 @@ rc=$?
 [ $rc -eq 0 ] || fail "render" "povtrace exited with status $rc"
 [ -f "$out/$name.png" ] || fail "render" "povtrace wrote no $out/$name.png"
 
-# RGB only, as float, so alpha cannot count and bit depth does not matter.
-oiiotool "$out/$name.png" --ch R,G,B -o "$out/$name.rgb.tif" >/dev/null 2>&1 ||
-    fail "read" "cannot read $out/$name.png"
-oiiotool "$ref" --ch R,G,B -o "$out/$name.ref.tif" >/dev/null 2>&1 ||
-    fail "read" "cannot read $ref"
-rsize=$(oiiotool --info "$out/$name.ref.tif" 2>/dev/null | sed -n 's/.*: *\([0-9]*\) x *\([0-9]*\),.*/\1 \2/p')
-psize=$(oiiotool --info "$out/$name.rgb.tif" 2>/dev/null | sed -n 's/.*: *\([0-9]*\) x *\([0-9]*\),.*/\1 \2/p')
-[ -n "$rsize" ] && [ "$rsize" = "$psize" ] ||
-    fail "size" "size $psize differs from the reference's $rsize"
+# Width, height and colour type from the PNG header (IHDR), read with od:
+# cheaper than starting OpenImageIO only to ask.
+png_ihdr() {
+    od -An -tu1 -j12 -N14 "$1" 2>/dev/null | tr -s ' \n' ' ' | awk '{
+        if ($1 != 73 || $2 != 72 || $3 != 68 || $4 != 82) exit 1   # "IHDR"
+        printf "%d %d %d\n", (($5*256+$6)*256+$7)*256+$8, (($9*256+$10)*256+$11)*256+$12, $14 }'
+}
+rinfo=$(png_ihdr "$ref") || fail "read" "$ref is not a PNG"
+pinfo=$(png_ihdr "$out/$name.png") || fail "read" "$out/$name.png is not a PNG"
+rsize=${rinfo% *}
+psize=${pinfo% *}
+[ "$rsize" = "$psize" ] || fail "size" "size $psize differs from the reference's $rsize"
 npix=$(echo "$rsize" | awk '{print $1 * $2}')
+# Alpha (colour types 4 and 6) is dropped before comparing: the references
+# have none, and idiff would count a missing channel as a difference.
+cmpimg="$out/$name.png"
+case ${pinfo##* } in
+    4|6)
+        oiiotool "$out/$name.png" --ch R,G,B -o "$out/$name.rgb.png" >/dev/null 2>&1 ||
+            fail "read" "cannot read $out/$name.png"
+        cmpimg="$out/$name.rgb.png"
+        ;;
+esac
 
 report=$(idiff -fail $THRESH -failpercent 100 -abs -o "$out/$name.diff.png" \
-    "$out/$name.ref.tif" "$out/$name.rgb.tif" 2>&1)
+    "$ref" "$cmpimg" 2>&1)
 echo "$report"
-rm -f "$out/$name.rgb.tif" "$out/$name.ref.tif"
+rm -f "$out/$name.rgb.png"
 case $report in
     *"do not match in size"*|*rror:*) fail "idiff" "idiff could not compare" ;;
 esac

@@ -4,7 +4,8 @@
 # "povtrace" that writes a copy with a known number of pixels changed by
 # exactly 2/255 (must not count) and by 3/255 (must count), as RGB and as
 # RGBA (alpha must be ignored); then checks the pixel count, the verdict at
-# the 1% bound, a .bound file, and failure when the renderer is missing.
+# the 1% bound, a .bound file, a size mismatch, and failure when the
+# renderer is missing.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 check="$here/check-scene.sh"
@@ -21,7 +22,7 @@ echo "+W40 +H30" > "$t/top/reference/SWITCHES"
 cat > "$t/mkpng.py" <<'PY'
 import struct, sys, zlib
 out, n2, n3, ch = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
-w, h = 40, 30
+w, h = (int(sys.argv[5]) if len(sys.argv) > 5 else 40), 30
 rows = []
 for y in range(h):
     row = bytearray([0])
@@ -71,6 +72,16 @@ printf '# synthetic: the test of the .bound mechanism\n2\n' > "$t/top/scenes/s.b
 expect 0 20 3 0 20        # within a 2% bound
 expect 0 25 3 1 25        # beyond it
 rm -f "$t/top/scenes/s.bound"
+cat > "$t/fake.sh" <<SH
+#!/bin/sh
+for a in "\$@"; do case \$a in +O*) o=\${a#+O};; esac; done
+python3 "$t/mkpng.py" "\$o" 0 0 3 41
+SH
+res=$(cd "$t/run" && POVTRACE="$t/fake.sh" sh "$check" "$t/top/scenes/s.pov" 2>&1)
+case "$?:$res" in
+    1:*"FAIL(size)"*) echo "ok: a 41x30 render of a 40x30 reference fails (size)" ;;
+    *) echo "FAILED: size mismatch not caught: $res"; status=1 ;;
+esac
 res=$(cd "$t/run" && POVTRACE="$t/absent" sh "$check" "$t/top/scenes/s.pov" 2>&1)
 if [ $? -eq 1 ]; then echo "ok: absent povtrace fails"; else echo "FAILED: absent povtrace did not fail"; status=1; fi
 exit $status
