@@ -32,7 +32,7 @@ CONFORMANCE_SCENES = \
 	scenes/transforms.pov
 TESTS += $(CONFORMANCE_SCENES)
 EXTRA_DIST += $(CONFORMANCE_SCENES) tests/conformance/check-scene.sh \
-	tests/conformance/table.sh reference
+	tests/conformance/table.sh tests/conformance/README.md reference
 conformance-table:
 	@$(SHELL) $(srcdir)/tests/conformance/table.sh .
 .PHONY: conformance-table
