@@ -3,8 +3,12 @@
 # scenes named on the command line) with POV-Ray 3.7 into reference/NAME.png,
 # with the switches in reference/SWITCHES plus scenes/NAME.switches.
 #
-# Usage: reference/make-references.sh [scenes/NAME.pov ...]
-# Exit status: 0 if every render succeeded, 1 otherwise.
+# Usage: reference/make-references.sh [--check] [scenes/NAME.pov ...]
+# --check: write nothing; render and verify that every committed reference
+# still has exactly the pixels POV-Ray gives for the scene as it is now (so a
+# scene edited without remaking its reference is caught).
+# Exit status: 0 if every render succeeded (and, with --check, matched),
+# 1 otherwise.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(dirname "$here")
@@ -14,6 +18,11 @@ base=$(grep -v '^#' "$here/SWITCHES" | grep -v '^[[:space:]]*$' | head -n 1)
 POVINI="$here/povray.ini"
 export POVINI
 
+check=no
+if [ "${1:-}" = "--check" ]; then
+    check=yes
+    shift
+fi
 if [ $# -eq 0 ]; then
     set -- "$top"/scenes/*.pov
 fi
@@ -39,6 +48,9 @@ for scene in "$@"; do
         if [ -f "$here/$name.png" ] &&
             idiff "$here/$name.png" "$work/$name.png" >/dev/null 2>&1; then
             echo "same  $name  ($base $extra)"
+        elif [ $check = yes ]; then
+            echo "STALE $name: reference/$name.png is not POV-Ray's render of scenes/$name.pov"
+            status=1
         else
             cp "$work/$name.png" "$here/$name.png"
             echo "new   $name  ($base $extra)"

@@ -39,3 +39,6 @@ conformance-table:
 # The harness's own test (synthetic images with known differences).
 TESTS += tests/conformance/selftest.sh
 EXTRA_DIST += tests/conformance/selftest.sh
+# The references must still be POV-Ray's renders of the scenes as committed.
+TESTS += tests/conformance/refs-current.sh
+EXTRA_DIST += tests/conformance/refs-current.sh
