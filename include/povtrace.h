@@ -47,6 +47,14 @@ typedef enum PtFormat {
     PT_FMT_BMP       /* +FB */
 } PtFormat;
 
+/* Kinds of the messages a scene prints while it is parsed. */
+enum {
+    PT_MSG_DEBUG = 0,  /* #debug: the text as the scene wrote it */
+    PT_MSG_WARNING = 1 /* #warning: "file:line:col: warning: text\n" */
+};
+/* Receives each message as it is met; `text` is valid during the call. */
+typedef void (*PtMessageFn)(void *ctx, int kind, const char *text);
+
 /* Render options.  pt_options_default() gives POV-Ray 3.7's defaults. */
 typedef struct PtOptions {
     int width, height;          /* +W +H                      (default 320x240) */
@@ -74,6 +82,13 @@ typedef struct PtOptions {
     const char *const *library_paths;
     int n_library_paths;
     int tga_rle;                /* +FC: run-length compressed TGA (+FT: not) */
+    /* #debug/#warning output; NULL discards it (the library never prints:
+     * the povtrace program passes a function printing to stderr). */
+    PtMessageFn message;
+    void *message_ctx;
+    /* A directory #fopen may use besides the scene's own (the output
+     * file's); NULL: only the scene's directory. */
+    const char *output_dir;
 } PtOptions;
 
 typedef struct PtScene PtScene;   /* opaque: a parsed, ready-to-render scene */

@@ -22,6 +22,9 @@ static double now_seconds(void)
 
 static void release(Parser *P)
 {
+    dirio_close_all(P);
+    pt_free(P->rng);
+    P->rng = NULL;
     lang_free_files(P);
     arena_free(&P->tmp);
 }

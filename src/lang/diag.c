@@ -85,6 +85,25 @@ static void append_context(char *out, size_t cap, const SourceFile *f, int line,
     out[used] = '\0';
 }
 
+/* For each macro being expanded, innermost first: "file:line:col: note:
+ * in macro 'M' called from here", its line and a caret. */
+static void append_macro_notes(const Parser *P, char *out, size_t cap)
+{
+    for (int i = P->ncur - 1; i >= 0; i--) {
+        const Cursor *c = &P->cur[i];
+        if (!c->mac)
+            continue;
+        const Token *t = &c->call;
+        const SourceFile *f = P->files[t->file];
+        size_t used = strlen(out);
+        if (used + 64 >= cap)
+            return;
+        snprintf(out + used, cap - used, "\n%s:%d:%d: note: in macro '%s' called from here",
+                 f->name, t->line, t->col, c->mac->name->name);
+        append_context(out, cap, f, t->line, t->col);
+    }
+}
+
 static _Noreturn void verror(Parser *P, const Token *t, int code, const char *fmt, va_list ap)
 {
     char msg[1024];
@@ -95,6 +114,7 @@ static _Noreturn void verror(Parser *P, const Token *t, int code, const char *fm
         const SourceFile *f = P->files[t->file];
         snprintf(e->text, sizeof e->text, "%s:%d:%d: error: %s", f->name, t->line, t->col, msg);
         append_context(e->text, sizeof e->text, f, t->line, t->col);
+        append_macro_notes(P, e->text, sizeof e->text);
     } else {
         snprintf(e->text, sizeof e->text, "error: %s", msg);
     }

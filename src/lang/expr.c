@@ -313,6 +313,12 @@ static Num call_function(Parser *P)
     case TOK_CEIL: return num_float(ceil(x));
     case TOK_INT: return num_float(trunc(x));
     case TOK_DEGREES: return num_float(x * 180.0 / M_PI);
+    case TOK_SINH: return num_float(sinh(x));
+    case TOK_COSH: return num_float(cosh(x));
+    case TOK_TANH: return num_float(tanh(x));
+    case TOK_ASINH: return num_float(asinh(x));
+    case TOK_ACOSH: if (x < 1) domain_error(P, &fn, x); return num_float(acosh(x));
+    case TOK_ATANH: if (x <= -1 || x >= 1) domain_error(P, &fn, x); return num_float(atanh(x));
     default: return num_float(x * M_PI / 180.0); /* radians */
     }
 }
@@ -324,7 +330,8 @@ static bool is_function(int k)
     case TOK_ATAN2: case TOK_SQRT: case TOK_POW: case TOK_EXP: case TOK_LOG: case TOK_LN:
     case TOK_ABS: case TOK_MIN: case TOK_MAX: case TOK_FLOOR: case TOK_CEIL: case TOK_INT:
     case TOK_MOD: case TOK_DEGREES: case TOK_RADIANS: case TOK_VLENGTH: case TOK_VNORMALIZE:
-    case TOK_VDOT: case TOK_VCROSS: case TOK_VROTATE:
+    case TOK_VDOT: case TOK_VCROSS: case TOK_VROTATE: case TOK_SINH: case TOK_COSH:
+    case TOK_TANH: case TOK_ASINH: case TOK_ACOSH: case TOK_ATANH:
         return true;
     default:
         return false;
@@ -366,8 +373,16 @@ static Num identifier_value(Parser *P)
         lang_advance(P);
         return v->num;
     }
-    if (v->kind == VAL_MACRO)
-        lang_error(P, "macro calls are not supported yet ('%s')", P->tok.str);
+    if (v->kind == VAL_ARRAY) {
+        Token name = P->tok;
+        const Value *e = array_rvalue(P, v->p.arr);
+        if (e->kind == VAL_FLOAT || e->kind == VAL_VECTOR || e->kind == VAL_COLOUR)
+            return e->num;
+        lang_error_at(P, &name, PT_ERR_PARSE, "%s expected but found %s element of array '%s'",
+                      P->expect ? P->expect : "expression", sym_kind_name(e->kind), name.str);
+    }
+    if (v->kind == VAL_FUNCTION)
+        return func_call_expr(P, v->p.fn);
     lang_error(P, "%s expected but found %s identifier '%s'", P->expect ? P->expect : "expression",
                sym_kind_name(v->kind), P->tok.str);
 }
@@ -377,6 +392,10 @@ static Num identifier_value(Parser *P)
  *         | (red|green|blue|filter|transmit) FLOAT */
 static Num primary(Parser *P)
 {
+    if (P->have_pending) {
+        P->have_pending = false;
+        return P->pending;
+    }
     Token t = P->tok;
     switch (t.kind) {
     case TOK_NUMBER: lang_advance(P); return num_float(t.num);
@@ -419,6 +438,8 @@ static Num primary(Parser *P)
     }
     if (is_function(t.kind))
         return call_function(P);
+    if (builtin_is_float(t.kind))
+        return builtin_call(P);
     lang_reject_unsupported(P);
     char b[128];
     lang_error(P, "%s expected but found %s", P->expect ? P->expect : "expression",
@@ -523,7 +544,8 @@ bool expr_starts(Parser *P)
     if (k == TOK_IDENT) {
         Binding *b = sym_lookup(&P->tok);
         return !b || b->val.kind == VAL_FLOAT || b->val.kind == VAL_VECTOR ||
-               b->val.kind == VAL_COLOUR;
+               b->val.kind == VAL_COLOUR || b->val.kind == VAL_ARRAY ||
+               b->val.kind == VAL_FUNCTION;
     }
     switch (k) {
     case TOK_X: case TOK_Y: case TOK_Z: case TOK_T: case TOK_U: case TOK_V: case TOK_PI:
@@ -534,7 +556,7 @@ bool expr_starts(Parser *P)
     case TOK_GREEN: case TOK_BLUE: case TOK_FILTER: case TOK_TRANSMIT:
         return true;
     default:
-        return is_function(k);
+        return is_function(k) || builtin_is_float(k);
     }
 }
 

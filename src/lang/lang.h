@@ -69,8 +69,12 @@ typedef struct SourceFile {
 typedef enum ValKind {
     VAL_NONE, VAL_FLOAT, VAL_VECTOR, VAL_COLOUR, VAL_STRING, VAL_OBJECT,
     VAL_PIGMENT, VAL_FINISH, VAL_TEXTURE, VAL_INTERIOR, VAL_TRANSFORM,
-    VAL_CAMERA, VAL_MACRO
+    VAL_CAMERA, VAL_MACRO, VAL_ARRAY, VAL_FUNCTION
 } ValKind;
+
+struct Macro;
+struct Array;
+struct PtFunc;
 
 /* A numeric expression value: dim 1 is a float, 2..5 a vector; a colour
  * always has dim 5. */
@@ -92,6 +96,9 @@ typedef struct Value {
         Interior *inr;
         Transform *tr;
         Camera *cam;
+        struct Macro *mac;
+        struct Array *arr;
+        struct PtFunc *fn;
     } p;
 } Value;
 
@@ -102,7 +109,28 @@ typedef struct Binding {
     struct Binding *below;   /* same name, outer scope */
     struct Binding *next_local; /* Parser.locals chain */
     struct Intern *name;
+    struct Binding *alias; /* a macro parameter passed as a bare identifier:
+                              reads and writes go to the caller's binding */
 } Binding;
+
+/* A #macro: its body is the token range [body, end) of one file, `end`
+ * being the index of its #end token. */
+typedef struct Macro {
+    struct Intern *name;
+    Token at;            /* the name token in the definition */
+    int file, body, end;
+    int nparams;
+    struct Intern **params;
+    bool *optional;      /* parameter declared with `optional` */
+} Macro;
+
+/* An array: n elements of dims[0] x dims[1] ... (row major). */
+typedef struct Array {
+    int ndims;
+    int dims[5];
+    int n;
+    Value *elem;         /* kind VAL_NONE = not initialised yet */
+} Array;
 
 /* An interned spelling.  Reserved words are interned with kind set. */
 typedef struct Intern {
@@ -117,17 +145,29 @@ typedef struct Intern {
 enum {
     LANG_MAX_INCLUDE = 64, /* include nesting (POV-Ray allows about 10) */
     LANG_MAX_COND = 256,   /* open #if/#ifdef/#ifndef at once */
-    LANG_MAX_DEPTH = 200   /* grammar/expression recursion guard */
+    LANG_MAX_DEPTH = 200,  /* grammar/expression recursion guard */
+    LANG_MAX_MACRO_DEPTH = 100, /* nested macro calls (runaway recursion) */
+    LANG_MAX_FILES = 32    /* #fopen handles open at once */
 };
 
 typedef struct Cursor {
     int file, pos;
     int nconds_at_entry; /* #if frames open when this file was entered */
+    int end;             /* macro body: stop at this token index; -1: file end */
+    const Macro *mac;    /* the macro being expanded, NULL for a file */
+    Token call;          /* macro: the call's name token (for notes) */
 } Cursor;
 
+/* A frame of an open block directive, closed by its #end. */
+enum { FR_IF, FR_WHILE, FR_FOR, FR_SWITCH };
 typedef struct CondFrame {
-    Token at;    /* the #if token, for "#if without #end" */
-    bool done;   /* a branch has been taken: skip the rest */
+    Token at;    /* the opening directive, for "#if without #end" */
+    int kind;    /* FR_* */
+    bool done;   /* FR_IF: a branch has been taken: skip the rest */
+    int pos;     /* FR_WHILE: token index of the condition (same file) */
+    Intern *var; /* FR_FOR: the loop variable */
+    double end, step; /* FR_FOR: bounds */
+    double sw;   /* FR_SWITCH: the value switched on */
 } CondFrame;
 
 typedef struct Parser {
@@ -152,10 +192,20 @@ typedef struct Parser {
     int brace;                 /* '{' minus '}' handed out so far */
     bool hold;                 /* inside a directive: do not run another one ... */
     int hold_brace;            /* ... that follows at this brace level */
+    int hold_cur;              /* ... in this cursor (a macro body runs its own) */
+    bool no_macro;             /* next advance: a macro name is not expanded */
+    int nomac_cur, nomac_pos;  /* nor the token at this cursor depth/index */
     int no_gt;                 /* > closes a vector literal, not a comparison */
     const char *expect;        /* "float", "vector", "colour": for type errors */
     bool version_set;          /* a #version was given */
     bool gamma_set;            /* assumed_gamma was given */
+    unsigned *rng;             /* seed() streams: LCG states (malloc'd) */
+    int nrng, caprng;
+    int macro_depth;           /* macro cursors on the stack */
+    struct LangFile *fh;       /* #fopen handles (dirio.c) */
+    const Texture *def_texture; /* #default, NULL: the built-in one */
+    bool have_pending;         /* expr: the next primary is `pending` ... */
+    Num pending;               /* ... (an array element already parsed) */
 } Parser;
 
 /* ---- diag.c: errors and token checks ------------------------------------- */
@@ -205,8 +255,59 @@ void lang_free_files(Parser *P);
 
 /* Start reading file index f (pushes a cursor and a local scope). */
 void lang_stream_push(Parser *P, int f);
-/* Move the lookahead on by one token, executing directives. */
+/* Move the lookahead on by one token, expanding macro calls and
+ * executing directives. */
 void lang_advance(Parser *P);
+/* Give the lookahead back to the current cursor (it must have come from
+ * it) so that skipping starts at it. */
+void lang_unread(Parser *P);
+/* Skip raw tokens of the current cursor to the #end matching the block
+ * opened by `open`, after `level` inner #ends; with bit DIR_x set in
+ * `stop`, also stop at a DIR_x of that level.  Returns the DIR_* found;
+ * the cursor is left after it.  Reaching the end is an error at `open`. */
+int lang_skip(Parser *P, const Token *open, unsigned stop, int level);
+/* With the lookahead at '(', arrange that the token after the matching
+ * ')' is not macro-expanded when read (P->nomac_cur = 0 cancels). */
+void lang_protect_after_parens(Parser *P);
+const char *lang_dir_name(int sub);
+
+/* ---- flow.c, macro.c, dirio.c: directives ------------------------------- */
+
+/* #if #ifdef #ifndef #else #elseif #end #while #for #switch #case #range
+ * #break: d is the directive; the lookahead is the token after it (for
+ * #else #elseif #end #case #range #break: still the directive). */
+void flow_directive(Parser *P, const Token *d);
+/* #macro: the lookahead is the directive, the cursor at the name. */
+void macro_define(Parser *P, const Token *d);
+/* Expand a call of m; the lookahead is the name; on return it is the
+ * first token of the body. */
+void macro_invoke(Parser *P, const Macro *m);
+/* #debug #warning #error #fopen #fclose #read #write (lookahead after d). */
+void dirio_directive(Parser *P, const Token *d);
+void dirio_close_all(Parser *P);
+
+/* ---- funcparse.c: user functions (evaluator: func.h) ------------------------ */
+
+Value func_parse(Parser *P);                      /* at 'function' */
+Num func_call_expr(Parser *P, const struct PtFunc *f); /* at its name */
+
+/* ---- builtin.c, array.c ------------------------------------------------- */
+
+bool str_starts(Parser *P);           /* can the lookahead start a string? */
+const char *str_parse(Parser *P);     /* a string expression (parse arena) */
+bool builtin_is_float(int kind);      /* strlen rand select div ... */
+Num builtin_call(Parser *P);          /* the lookahead is the function */
+/* Advance a seed() stream and return its next value in [0, 1]. */
+double builtin_rand_next(unsigned *state);
+Value array_parse(Parser *P);         /* at 'array' */
+/* Parse the subscripts (lookahead '[') and return the element's slot. */
+Value *array_lvalue(Parser *P, Array *a);
+/* The lookahead is an array identifier: its subscripted element (set). */
+const Value *array_rvalue(Parser *P, Array *a);
+void array_store(Parser *P, Value *slot, const Value *v, const Token *at);
+/* The value of the identifier in the lookahead (an array element when
+ * subscripted), consumed; undeclared is an error. */
+const Value *sym_value(Parser *P);
 
 /* ---- symtab.c --------------------------------------------------------------- */
 
@@ -215,6 +316,8 @@ Binding *sym_lookup(const Token *t);
 /* #declare (global=true) or #local a value. */
 void sym_define(Parser *P, Intern *name, const Value *v, bool global);
 void sym_undef(Intern *name);
+/* Bind a macro parameter to the caller's variable (pass by reference). */
+void sym_define_alias(Parser *P, Intern *name, Binding *target);
 /* Drop the bindings of the innermost local scope. */
 void sym_pop_scope(Parser *P);
 const char *sym_kind_name(ValKind k);
@@ -263,5 +366,7 @@ void item_parse_camera(Parser *P, Camera *cam); /* at 'camera' */
 void item_parse_scene(Parser *P);               /* the whole file */
 /* Parse the value after '=' in #declare/#local. */
 Value item_parse_rvalue(Parser *P);
+/* #default { texture/pigment/finish } (lookahead after the directive). */
+void item_parse_default(Parser *P);
 
 #endif /* PT_LANG_H */

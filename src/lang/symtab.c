@@ -20,6 +20,8 @@ const char *sym_kind_name(ValKind k)
     case VAL_TRANSFORM: return "transform";
     case VAL_CAMERA: return "camera";
     case VAL_MACRO: return "macro";
+    case VAL_ARRAY: return "array";
+    case VAL_FUNCTION: return "function";
     default: return "undefined";
     }
 }
@@ -28,13 +30,28 @@ Binding *sym_lookup(const Token *t)
 {
     if (t->kind != TOK_IDENT || !t->id)
         return NULL;
-    return t->id->binding;
+    Binding *b = t->id->binding;
+    return b && b->alias ? b->alias : b;
+}
+
+void sym_define_alias(Parser *P, Intern *name, Binding *target)
+{
+    Value none = {.kind = VAL_NONE};
+    sym_define(P, name, &none, false);
+    name->binding->alias = target->alias ? target->alias : target;
 }
 
 /* Contract: a #declare replaces the global binding (creating it under any
- * locals); a #local replaces or creates the binding of the current scope. */
+ * locals); a #local replaces or creates the binding of the current scope.
+ * Either, on a parameter passed by reference, assigns the caller's
+ * variable. */
 void sym_define(Parser *P, Intern *name, const Value *v, bool global)
 {
+    Binding *top = name->binding;
+    if (top && top->alias && top->depth == P->scope) {
+        top->alias->val = *v;
+        return;
+    }
     int depth = global ? 0 : P->scope;
     Binding **link = &name->binding;
     while (*link && (*link)->depth > depth)
@@ -45,6 +62,7 @@ void sym_define(Parser *P, Intern *name, const Value *v, bool global)
     }
     Binding *b = lang_tmp_alloc(P, sizeof *b);
     b->val = *v;
+    b->alias = NULL;
     b->depth = depth;
     b->name = name;
     b->below = *link;

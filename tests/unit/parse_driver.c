@@ -1,5 +1,6 @@
 /* parse_driver.c — lang tests: parse one scene with libpovtrace.
- * Usage: parse_driver [-L dir]... [--dump] file.pov
+ * Usage: parse_driver [-L dir]... [--dump] [--messages-stdout] file.pov
+ * #debug/#warning text goes to stderr (stdout with --messages-stdout).
  * On error prints the PtError text (and a newline) to stderr and exits 1;
  * with --dump prints a summary of the scene (counts, camera, lights,
  * objects, gamma) to stdout for the tests to check. */
@@ -44,8 +45,15 @@ static void dump(const PtScene *ps)
     }
 }
 
+static void on_message(void *ctx, int kind, const char *text)
+{
+    (void)kind;
+    fputs(text, (FILE *)ctx);
+}
+
 int main(int argc, char **argv)
 {
+    FILE *msg = stderr;
     const char *libs[16];
     int nlibs = 0, want_dump = 0;
     const char *file = NULL;
@@ -54,6 +62,8 @@ int main(int argc, char **argv)
             libs[nlibs++] = argv[++i];
         else if (strcmp(argv[i], "--dump") == 0)
             want_dump = 1;
+        else if (strcmp(argv[i], "--messages-stdout") == 0)
+            msg = stdout;
         else
             file = argv[i];
     }
@@ -65,6 +75,8 @@ int main(int argc, char **argv)
     pt_options_default(&opt);
     opt.library_paths = libs;
     opt.n_library_paths = nlibs;
+    opt.message = on_message;
+    opt.message_ctx = msg;
     PtScene *scene = NULL;
     PtError err;
     if (pt_parse_file(file, &opt, &scene, &err) != PT_OK) {
