@@ -1,31 +1,29 @@
-/* objects.c — lang stage: object statements (sphere, plane, box, object)
- * and the object modifiers, applied in order: a transform moves the
- * texture given before it with the object (object_transform), a texture
- * given after a transform is not moved by it. */
+/* objects.c — lang stage: object statements (sphere, plane, box, object;
+ * the other primitives and CSG through shapes.c) and the object modifiers,
+ * applied in order: a transform moves the texture given before it with the
+ * object (object_transform), a texture given after a transform is not moved
+ * by it. */
 #include <string.h>
 
 #include "lang/lang.h"
+#include "lang/shapes.h"
 
 bool obj_starts(Parser *P)
 {
     int k = P->tok.kind;
-    return k == TOK_SPHERE || k == TOK_PLANE || k == TOK_BOX || k == TOK_OBJECT;
+    return k == TOK_SPHERE || k == TOK_PLANE || k == TOK_BOX || k == TOK_OBJECT ||
+           shape_starts(k);
 }
 
 Object *obj_copy(Parser *P, const Object *o, const Token *where)
 {
-    size_t size = 0;
-    if (strcmp(o->cls->name, "sphere") == 0)
-        size = sizeof(Sphere);
-    else if (strcmp(o->cls->name, "plane") == 0)
-        size = sizeof(Plane);
-    else if (strcmp(o->cls->name, "box") == 0)
-        size = sizeof(Box);
-    else
-        lang_error_at(P, where, PT_ERR_PARSE, "copying a '%s' object is not supported yet",
-                      o->cls->name);
-    Object *n = lang_alloc(P, size);
-    memcpy(n, o, size);
+    Object *n = object_copy(&P->scene->arena, o);
+    if (!n) {
+        if (o->cls->size == 0)
+            lang_error_at(P, where, PT_ERR_PARSE, "copying a '%s' object is not supported yet",
+                          o->cls->name);
+        lang_nomem(P);
+    }
     return n;
 }
 
@@ -52,10 +50,15 @@ static Texture *own_texture(Parser *P, Object *o)
 
 /* MODIFIER = PIGMENT | FINISH | TEXTURE | INTERIOR | TRANSFORM_ITEM
  *          | no_shadow | no_image | no_reflection | double_illuminate
- *          | hollow [BOOL] | inverse */
-static bool parse_modifier(Parser *P, Object *o)
+ *          | hollow [BOOL] | inverse
+ *          | open | sturm | clipped_by {...} | bounded_by {...}  (shapes.c) */
+static bool parse_modifier(Parser *P, Object **op)
 {
     Transform t;
+    /* Texture, interior and inverse go to the clipped/bounded object. */
+    Object *o = shape_texture_target(*op);
+    if (shape_parse_modifier(P, op))
+        return true;
     switch (P->tok.kind) {
     case TOK_PIGMENT: {
         Pigment *p = tex_parse_pigment(P);
@@ -69,10 +72,10 @@ static bool parse_modifier(Parser *P, Object *o)
     }
     case TOK_TEXTURE: o->texture = tex_parse_texture(P); return true;
     case TOK_INTERIOR: o->interior = tex_parse_interior(P); return true;
-    case TOK_NO_SHADOW: o->flags |= OBJ_NO_SHADOW; break;
-    case TOK_NO_IMAGE: o->flags |= OBJ_NO_IMAGE; break;
-    case TOK_NO_REFLECTION: o->flags |= OBJ_NO_REFLECTION; break;
-    case TOK_DOUBLE_ILLUMINATE: o->flags |= OBJ_DOUBLE_ILLUMINATE; break;
+    case TOK_NO_SHADOW: (*op)->flags |= OBJ_NO_SHADOW; break;
+    case TOK_NO_IMAGE: (*op)->flags |= OBJ_NO_IMAGE; break;
+    case TOK_NO_REFLECTION: (*op)->flags |= OBJ_NO_REFLECTION; break;
+    case TOK_DOUBLE_ILLUMINATE: (*op)->flags |= OBJ_DOUBLE_ILLUMINATE; break;
     case TOK_INVERSE: o->flags ^= OBJ_INVERSE; break;
     case TOK_HOLLOW:
         lang_advance(P);
@@ -83,7 +86,7 @@ static bool parse_modifier(Parser *P, Object *o)
         return true;
     default:
         if (xform_parse_item(P, &t)) {
-            object_transform(&P->scene->arena, o, &t);
+            object_transform(&P->scene->arena, *op, &t);
             return true;
         }
         return false;
@@ -92,7 +95,7 @@ static bool parse_modifier(Parser *P, Object *o)
     return true;
 }
 
-static void parse_modifiers(Parser *P, Object *o, const char *what, const Token *open)
+static void parse_modifiers(Parser *P, Object **o, const char *what, const Token *open)
 {
     while (parse_modifier(P, o))
         ;
@@ -112,7 +115,8 @@ static void parse_modifiers(Parser *P, Object *o, const char *what, const Token 
 /* SPHERE = sphere '{' VECTOR ',' FLOAT { MODIFIER } '}'
  * PLANE  = plane '{' VECTOR ',' FLOAT { MODIFIER } '}'
  * BOX    = box '{' VECTOR ',' VECTOR { MODIFIER } '}'
- * OBJECT = object '{' ( OBJECT_IDENT | SPHERE | PLANE | BOX | OBJECT ) { MODIFIER } '}' */
+ * OBJECT = object '{' ( OBJECT_IDENT | any object statement ) { MODIFIER } '}'
+ * and the statements of shapes.c (cylinder ... merge), then { MODIFIER }. */
 Object *obj_parse(Parser *P)
 {
     Token kw = P->tok;
@@ -151,7 +155,7 @@ Object *obj_parse(Parser *P)
         o = checked(P, box_new(a, c1, c2));
         break;
     }
-    default: /* object */
+    case TOK_OBJECT:
         if (obj_starts(P)) {
             o = obj_parse(P);
         } else if (P->tok.kind == TOK_IDENT) {
@@ -170,8 +174,12 @@ Object *obj_parse(Parser *P)
                        lang_describe(&P->tok, b, sizeof b));
         }
         break;
+    default: /* the primitives and CSG of shapes.c */
+        o = shape_parse_args(P, kw.kind, &kw);
+        break;
     }
-    parse_modifiers(P, o, what, &open);
+    parse_modifiers(P, &o, what, &open);
+    shape_finish(P, o);
     lang_leave(P);
     return o;
 }

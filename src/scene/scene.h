@@ -131,6 +131,10 @@ typedef struct ObjectClass {
     Vec3 (*normal)(const struct Object *o, Vec3 p, const Hit *h);
     /* Object-space bounding box (bbox_infinite() if unbounded). */
     BBox (*bounds)(const struct Object *o);
+    /* Bytes of the kind's struct (Object header first), for object_copy().
+     * 0: the kind cannot be copied.  Data a kind points to must be
+     * immutable after construction (it is shared between copies). */
+    size_t size;
 } ObjectClass;
 
 enum {
@@ -159,7 +163,13 @@ typedef struct Plane { Object base; Vec3 normal; double dist; } Plane; /* n.p = 
 typedef struct Box { Object base; Vec3 lo, hi; } Box;
 
 /* CSG (src/shapes/csg.c, later issue); children own their transforms. */
-typedef enum CsgKind { CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE, CSG_MERGE } CsgKind;
+typedef enum CsgKind {
+    CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE, CSG_MERGE,
+    /* Modifier nodes: children[0] is the object, children[1..n-1] the
+     * clipped_by objects (hits kept only inside all of them) or the
+     * bounded_by objects (a ray missing one of them skips the object). */
+    CSG_CLIP, CSG_BOUND
+} CsgKind;
 typedef struct Csg {
     Object base;
     CsgKind kind;
@@ -170,6 +180,11 @@ typedef struct Csg {
 Object *sphere_new(Arena *a, Vec3 centre, double radius);
 Object *plane_new(Arena *a, Vec3 normal, double dist);
 Object *box_new(Arena *a, Vec3 corner1, Vec3 corner2);
+/* A CSG node over n children (the array is copied into the arena). */
+Object *csg_new(Arena *a, CsgKind kind, Object *const *children, int n);
+/* Deep copy of an object (CSG children copied, primitive data shared);
+ * NULL if out of memory or the kind has no ObjectClass.size. */
+Object *object_copy(Arena *a, const Object *o);
 
 /* Generic layer (src/scene/object.c): applies obj->trans around the class
  * methods.  Ray r is in world space. */

@@ -94,6 +94,7 @@ const ObjectClass box_class = {
     .inside = box_inside,
     .normal = box_normal,
     .bounds = box_bounds,
+    .size = sizeof(Box),
 };
 
 /* Any two opposite corners, in any order (POV-Ray sorts them too). */

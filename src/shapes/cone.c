@@ -109,6 +109,7 @@ const ObjectClass cone_class = {
     .inside = cone_inside,
     .normal = cone_normal,
     .bounds = cone_bounds,
+    .size = sizeof(Cone),
 };
 
 Object *cone_new(Arena *a, Vec3 base_pt, double r_base, Vec3 cap_pt, double r_cap, bool open)

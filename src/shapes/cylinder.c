@@ -154,6 +154,7 @@ const ObjectClass cylinder_class = {
     .inside = cylinder_inside,
     .normal = cylinder_normal,
     .bounds = cylinder_bounds,
+    .size = sizeof(Cylinder),
 };
 
 Object *cylinder_new(Arena *a, Vec3 base_pt, Vec3 cap_pt, double radius, bool open)

@@ -56,6 +56,7 @@ const ObjectClass disc_class = {
     .inside = disc_inside,
     .normal = disc_normal,
     .bounds = disc_bounds,
+    .size = sizeof(Disc),
 };
 
 /* Radii are used by magnitude; a zero normal gives a disc that is never

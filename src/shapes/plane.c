@@ -44,6 +44,7 @@ const ObjectClass plane_class = {
     .inside = plane_inside,
     .normal = plane_normal,
     .bounds = plane_bounds,
+    .size = sizeof(Plane),
 };
 
 /* The normal is stored unit length and dist scaled with it, so that

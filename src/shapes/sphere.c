@@ -87,6 +87,7 @@ const ObjectClass sphere_class = {
     .inside = sphere_inside,
     .normal = sphere_normal,
     .bounds = sphere_bounds,
+    .size = sizeof(Sphere),
 };
 
 Object *sphere_new(Arena *a, Vec3 centre, double radius)

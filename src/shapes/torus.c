@@ -145,6 +145,7 @@ const ObjectClass torus_class = {
     .inside = torus_inside,
     .normal = torus_normal,
     .bounds = torus_bounds,
+    .size = sizeof(Torus),
 };
 
 Object *torus_new(Arena *a, double major, double minor, bool sturm)

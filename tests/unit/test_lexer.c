@@ -138,7 +138,7 @@ int main(void)
     expect(L.ok && L.f->toks[7].sub == DIR_END, "#end sub-kind");
     unlex(&L);
 
-    lex(&L, "union cylinder");
+    lex(&L, "blob lathe");
     tok(&L, 0, TOK_UNSUPPORTED, 1, 1, "known but unsupported POV-Ray word");
     unlex(&L);
 

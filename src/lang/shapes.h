@@ -1,0 +1,26 @@
+/* shapes.h — lang stage: parsing of the primitives and CSG added with
+ * issue 3 (cylinder, cone, torus, disc, polygon, triangle, smooth_triangle,
+ * union, intersection, difference, merge) and of their modifiers (open,
+ * sturm, clipped_by, bounded_by).  Used by objects.c only. */
+#ifndef PT_LANG_SHAPES_H
+#define PT_LANG_SHAPES_H
+
+#include "lang/lang.h"
+
+/* Is token kind k one of the statements shapes.c parses? */
+bool shape_starts(int k);
+/* After `kind '{'`: the object's own arguments (a CSG's children, parsed
+ * with obj_parse), up to its modifiers; never NULL (errors unwind). */
+Object *shape_parse_args(Parser *P, int kind, const Token *kw);
+/* If the lookahead is a modifier shapes.c knows (open, sturm, clipped_by,
+ * bounded_by), parse it, possibly replacing *o by a clip/bound node around
+ * it, and return true. */
+bool shape_parse_modifier(Parser *P, Object **o);
+/* The object whose texture a texture modifier changes: the clipped or
+ * bounded object inside clip/bound nodes, o itself otherwise. */
+Object *shape_texture_target(Object *o);
+/* POV-Ray's post-processing of a finished CSG: children (at any depth)
+ * without a texture or interior take their parent's. */
+void shape_finish(Parser *P, Object *o);
+
+#endif /* PT_LANG_SHAPES_H */

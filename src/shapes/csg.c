@@ -1,0 +1,306 @@
+/* csg.c — shapes stage: constructive solid geometry (union, intersection,
+ * difference, merge) and the two modifier nodes clipped_by and bounded_by,
+ * as one ObjectClass with csg = true, plus the generic deep copy.
+ *
+ * A Csg node never has a transform of its own: the parser pushes every
+ * transform into the children (object_transform), so the ray handed to
+ * csg_intersect is in world space and each child applies its own.  The hits
+ * a node reports are its leaves' hits, so the normal and texture of a hit
+ * come from the primitive.
+ *
+ * The rules, as POV-Ray 3.7 defines them (a point on a child's surface is
+ * tested against the other children with their inside tests, so open
+ * shapes and planes behave as POV-Ray's do):
+ *   union         every child's hits;
+ *   intersection  a hit of child i if it is inside every other child;
+ *   difference    = intersection of child 0 with the other children
+ *                   inverted (a hit of child 0 outside all others; a hit of
+ *                   child i > 0 inside child 0 and outside the rest);
+ *   merge         a hit of child i if it is inside no other child;
+ *   clip          a hit of children[0] if inside every clipping object;
+ *   bound         children[0]'s hits, but only if the ray meets (or starts
+ *                 inside) every bounding object.
+ * Inside: union/merge any child, intersection all, difference child 0 and
+ * no other, clip children[0] and every clipping object, bound children[0].
+ * A node's own `inverse` is applied by object_inside(). */
+#include "shapes/csg.h"
+
+#include <string.h>
+
+#include "scene/arena.h"
+
+/* The region a child occupies, for bounding: an inverted child fills
+ * everything outside its surface, so it bounds nothing. */
+static BBox region_box(const Object *c)
+{
+    if (c->flags & OBJ_INVERSE)
+        return bbox_infinite();
+    return c->wbox;
+}
+
+static BBox box_meet(BBox a, BBox b)
+{
+    BBox r = {v3_max(a.lo, b.lo), v3_min(a.hi, b.hi)};
+    return r;
+}
+
+static BBox box_join(BBox a, BBox b)
+{
+    BBox r = {v3_min(a.lo, b.lo), v3_max(a.hi, b.hi)};
+    return r;
+}
+
+/* Does the ray meet box b within (tmin, tmax)?  The slab test, with the
+ * division by a zero direction component giving +-inf as IEEE arithmetic
+ * does; an infinite box is always met. */
+static bool ray_meets_box(const BBox *b, const Ray *r, double tmin, double tmax)
+{
+    if (bbox_is_infinite(b))
+        return true;
+    double t0 = tmin, t1 = tmax;
+    for (int a = 0; a < 3; a++) {
+        double o = v3_comp(r->o, a), d = v3_comp(r->d, a);
+        double lo = v3_comp(b->lo, a), hi = v3_comp(b->hi, a);
+        if (d == 0.0) {
+            if (o < lo || o > hi)
+                return false;
+            continue;
+        }
+        double inv = 1.0 / d;
+        double ta = (lo - o) * inv, tb = (hi - o) * inv;
+        if (ta > tb) {
+            double t = ta;
+            ta = tb;
+            tb = t;
+        }
+        if (ta > t0)
+            t0 = ta;
+        if (tb < t1)
+            t1 = tb;
+        if (t0 > t1)
+            return false;
+    }
+    return true;
+}
+
+/* Is world point p inside child c?  (object_inside applies c's transform
+ * and its inverse flag.) */
+static bool in_child(const Object *c, Vec3 p) { return object_inside(c, p); }
+
+/* Keep-rule for a hit of child `i` at world point p. */
+static bool csg_keep(const Csg *c, int i, Vec3 p)
+{
+    switch (c->kind) {
+    case CSG_UNION:
+    case CSG_BOUND:
+        return true;
+    case CSG_INTERSECTION:
+        for (int j = 0; j < c->n; j++)
+            if (j != i && !in_child(c->children[j], p))
+                return false;
+        return true;
+    case CSG_DIFFERENCE:
+        if (i != 0 && !in_child(c->children[0], p))
+            return false;
+        for (int j = 1; j < c->n; j++)
+            if (j != i && in_child(c->children[j], p))
+                return false;
+        return true;
+    case CSG_MERGE:
+        for (int j = 0; j < c->n; j++)
+            if (j != i && in_child(c->children[j], p))
+                return false;
+        return true;
+    case CSG_CLIP:
+        for (int j = 1; j < c->n; j++)
+            if (!in_child(c->children[j], p))
+                return false;
+        return true;
+    }
+    return true;
+}
+
+/* POV-Ray's bounded_by test: the ray must meet every bounding object in
+ * (tmin, tmax) or start inside it. */
+static bool ray_in_bounds(const Csg *c, const Ray *r, double tmin, double tmax)
+{
+    Hit buf[8];
+    HitList hl;
+    for (int j = 1; j < c->n; j++) {
+        const Object *b = c->children[j];
+        if (in_child(b, r->o))
+            continue;
+        if (!ray_meets_box(&b->wbox, r, tmin, tmax))
+            return false;
+        hitlist_init(&hl, buf, 8);
+        int k = object_intersect(b, r, tmin, tmax, &hl);
+        hitlist_free(&hl);
+        if (k == 0)
+            return false;
+    }
+    return true;
+}
+
+/* Contract: appends to `out` the hits in (tmin, tmax) of the node's
+ * surface (see the rules at the top), each with obj = the leaf primitive;
+ * returns how many.  Children whose world box the ray misses are skipped. */
+static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax, HitList *out)
+{
+    const Csg *c = (const Csg *)o;
+    int n0 = out->n;
+    /* Only children[0] carries surface in the modifier nodes. */
+    int last = (c->kind == CSG_CLIP || c->kind == CSG_BOUND) ? 1 : c->n;
+    if (c->kind == CSG_BOUND && !ray_in_bounds(c, r, tmin, tmax))
+        return 0;
+    for (int i = 0; i < last; i++) {
+        const Object *ch = c->children[i];
+        if (!ray_meets_box(&ch->wbox, r, tmin, tmax))
+            continue;
+        int start = out->n;
+        object_intersect(ch, r, tmin, tmax, out);
+        int w = start;
+        for (int k = start; k < out->n; k++) {
+            Hit h = out->hits[k];
+            if (csg_keep(c, i, v3_madd(r->o, r->d, h.t)))
+                out->hits[w++] = h;
+        }
+        out->n = w;
+    }
+    return out->n - n0;
+}
+
+static bool csg_inside(const Object *o, Vec3 p)
+{
+    const Csg *c = (const Csg *)o;
+    switch (c->kind) {
+    case CSG_UNION:
+    case CSG_MERGE:
+        for (int j = 0; j < c->n; j++)
+            if (in_child(c->children[j], p))
+                return true;
+        return false;
+    case CSG_INTERSECTION:
+    case CSG_CLIP:
+        for (int j = 0; j < c->n; j++)
+            if (!in_child(c->children[j], p))
+                return false;
+        return c->n > 0;
+    case CSG_DIFFERENCE:
+        if (c->n == 0 || !in_child(c->children[0], p))
+            return false;
+        for (int j = 1; j < c->n; j++)
+            if (in_child(c->children[j], p))
+                return false;
+        return true;
+    case CSG_BOUND:
+        return c->n > 0 && in_child(c->children[0], p);
+    }
+    return false;
+}
+
+static Vec3 csg_normal(const Object *o, Vec3 p, const Hit *h)
+{
+    /* Never called: hits carry their leaf.  Answer something sane. */
+    (void)o;
+    (void)h;
+    return v3_norm(p);
+}
+
+/* Contract: the node's world box (its transform is always NULL).  As a
+ * side effect it fills every child's wbox first, so csg_intersect can cull
+ * children by box: object_prepare() on the root prepares the whole tree. */
+static BBox csg_bounds(const Object *o)
+{
+    const Csg *c = (const Csg *)o;
+    for (int i = 0; i < c->n; i++)
+        object_prepare(c->children[i]);
+    if (c->n == 0) {
+        BBox e = {v3(0, 0, 0), v3(0, 0, 0)};
+        return e;
+    }
+    BBox b = c->children[0]->wbox;
+    switch (c->kind) {
+    case CSG_UNION:
+    case CSG_MERGE:
+        for (int i = 1; i < c->n; i++)
+            b = box_join(b, c->children[i]->wbox);
+        break;
+    case CSG_INTERSECTION:
+        /* The surface lies on some child and inside every other child. */
+        b = region_box(c->children[0]);
+        for (int i = 1; i < c->n; i++)
+            b = box_meet(b, region_box(c->children[i]));
+        if (bbox_is_infinite(&b)) {
+            b = c->children[0]->wbox;
+            for (int i = 1; i < c->n; i++)
+                b = box_join(b, c->children[i]->wbox);
+        }
+        break;
+    case CSG_DIFFERENCE:
+        b = region_box(c->children[0]);
+        if (bbox_is_infinite(&b)) {
+            for (int i = 1; i < c->n; i++)
+                b = box_join(b, c->children[i]->wbox);
+        }
+        break;
+    case CSG_CLIP:
+    case CSG_BOUND:
+        for (int i = 1; i < c->n; i++)
+            b = box_meet(b, region_box(c->children[i]));
+        break;
+    }
+    /* An empty meet stays a valid (degenerate) box that no ray meets. */
+    if (b.lo.x > b.hi.x || b.lo.y > b.hi.y || b.lo.z > b.hi.z) {
+        BBox e = {v3(1, 1, 1), v3(-1, -1, -1)};
+        return e;
+    }
+    return b;
+}
+
+const ObjectClass csg_class = {
+    .name = "csg",
+    .csg = true,
+    .intersect = csg_intersect,
+    .inside = csg_inside,
+    .normal = csg_normal,
+    .bounds = csg_bounds,
+    .size = sizeof(Csg),
+};
+
+Object *csg_new(Arena *a, CsgKind kind, Object *const *children, int n)
+{
+    Csg *c = arena_alloc(a, sizeof *c);
+    if (!c)
+        return NULL;
+    c->base.cls = &csg_class;
+    c->kind = kind;
+    if (n > 0) {
+        c->children = arena_dup(a, children, (size_t)n * sizeof *children);
+        if (!c->children)
+            return NULL;
+    }
+    c->n = n;
+    return &c->base;
+}
+
+Object *object_copy(Arena *a, const Object *o)
+{
+    if (!o || o->cls->size < sizeof(Object))
+        return NULL;
+    Object *n = arena_dup(a, o, o->cls->size);
+    if (!n || !o->cls->csg)
+        return n;
+    Csg *c = (Csg *)n;
+    if (c->n == 0)
+        return n;
+    Object **kids = arena_alloc(a, (size_t)c->n * sizeof *kids);
+    if (!kids)
+        return NULL;
+    for (int i = 0; i < c->n; i++) {
+        kids[i] = object_copy(a, c->children[i]);
+        if (!kids[i])
+            return NULL;
+    }
+    c->children = kids;
+    return n;
+}
