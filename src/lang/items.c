@@ -210,8 +210,44 @@ static void parse_background(Parser *P)
     lang_expect_close(P, '}', "background", &open);
 }
 
+/* EXPR [ COMPONENT_KEYWORD F ... ] as a float, vector or colour value. */
+static Value rvalue_expression(Parser *P)
+{
+    Value v;
+    memset(&v, 0, sizeof v);
+    const char *old = P->expect;
+    P->expect = "value";
+    Num n = expr_parse(P);
+    P->expect = old;
+    int c = P->tok.kind;
+    if (n.colour || c == TOK_RED || c == TOK_GREEN || c == TOK_BLUE || c == TOK_FILTER ||
+        c == TOK_TRANSMIT) {
+        Colour col = expr_num_to_colour(&n);
+        /* Trailing component keywords: "Cyan red 0.6". */
+        while (P->tok.kind == TOK_RED || P->tok.kind == TOK_GREEN || P->tok.kind == TOK_BLUE ||
+               P->tok.kind == TOK_FILTER || P->tok.kind == TOK_TRANSMIT) {
+            int kw = P->tok.kind;
+            lang_advance(P);
+            double f = expr_float(P);
+            if (kw == TOK_RED) col.r = f;
+            else if (kw == TOK_GREEN) col.g = f;
+            else if (kw == TOK_BLUE) col.b = f;
+            else if (kw == TOK_FILTER) col.f = f;
+            else col.t = f;
+        }
+        v.kind = VAL_COLOUR;
+        Num cn = {5, true, {col.r, col.g, col.b, col.f, col.t}};
+        v.num = cn;
+    } else {
+        v.kind = n.dim == 1 ? VAL_FLOAT : VAL_VECTOR;
+        v.num = n;
+    }
+    return v;
+}
+
 /* RVALUE = OBJECT | PIGMENT | FINISH | TEXTURE | INTERIOR | CAMERA
- *        | transform ( IDENT | '{' ... '}' ) | STRING | IDENT | EXPR */
+ *        | transform ( IDENT | '{' ... '}' ) | ARRAY | FUNCTION | STRING_EXPR
+ *        | IDENT [ SUBSCRIPTS ] | EXPR */
 Value item_parse_rvalue(Parser *P)
 {
     Value v;
@@ -244,49 +280,82 @@ Value item_parse_rvalue(Parser *P)
         v.kind = VAL_TRANSFORM;
         v.p.tr = lang_alloc(P, sizeof *v.p.tr);
         *v.p.tr = xform_parse_body(P);
-    } else if (k == TOK_STRING) {
+    } else if (k == TOK_ARRAY) {
+        v = array_parse(P);
+    } else if (k == TOK_FUNCTION) {
+        v = func_parse(P);
+    } else if (str_starts(P)) {
         v.kind = VAL_STRING;
-        v.str = P->tok.str;
-        lang_advance(P);
+        v.str = str_parse(P);
     } else if (k == TOK_IDENT && sym_lookup(&P->tok) &&
-               !expr_starts(P)) { /* a non-numeric identifier: copy it */
-        Binding *b = sym_lookup(&P->tok);
-        v = b->val;
-        if (v.kind == VAL_OBJECT)
-            v.p.obj = obj_copy(P, v.p.obj, &P->tok);
-        else if (v.kind == VAL_MACRO)
-            lang_error(P, "macro calls are not supported yet ('%s')", P->tok.str);
-        lang_advance(P);
-    } else {
-        const char *old = P->expect;
-        P->expect = "value";
-        Num n = expr_parse(P);
-        P->expect = old;
-        int c = P->tok.kind;
-        if (n.colour || c == TOK_RED || c == TOK_GREEN || c == TOK_BLUE || c == TOK_FILTER ||
-            c == TOK_TRANSMIT) {
-            Colour col = expr_num_to_colour(&n);
-            /* Trailing component keywords: "Cyan red 0.6". */
-            while (P->tok.kind == TOK_RED || P->tok.kind == TOK_GREEN || P->tok.kind == TOK_BLUE ||
-                   P->tok.kind == TOK_FILTER || P->tok.kind == TOK_TRANSMIT) {
-                int kw = P->tok.kind;
-                lang_advance(P);
-                double f = expr_float(P);
-                if (kw == TOK_RED) col.r = f;
-                else if (kw == TOK_GREEN) col.g = f;
-                else if (kw == TOK_BLUE) col.b = f;
-                else if (kw == TOK_FILTER) col.f = f;
-                else col.t = f;
-            }
-            v.kind = VAL_COLOUR;
-            Num cn = {5, true, {col.r, col.g, col.b, col.f, col.t}};
-            v.num = cn;
-        } else {
-            v.kind = n.dim == 1 ? VAL_FLOAT : VAL_VECTOR;
-            v.num = n;
+               (sym_lookup(&P->tok)->val.kind == VAL_ARRAY ||
+                !expr_starts(P))) { /* a non-numeric identifier or array element: copy it */
+        Token name = P->tok;
+        const Value *e = sym_value(P);
+        if (e->kind == VAL_FLOAT || e->kind == VAL_VECTOR || e->kind == VAL_COLOUR) {
+            /* A numeric array element starts an expression. */
+            P->have_pending = true;
+            P->pending = e->num;
+            return rvalue_expression(P);
         }
+        v = *e;
+        if (v.kind == VAL_OBJECT)
+            v.p.obj = obj_copy(P, v.p.obj, &name);
+        else if (v.kind == VAL_MACRO)
+            lang_error_at(P, &name, PT_ERR_PARSE, "macro '%s' cannot be used as a value here",
+                          name.str);
+    } else {
+        return rvalue_expression(P);
     }
     return v;
+}
+
+/* #default: what an object added to the scene from now on uses where it
+ * has no texture, or still has the built-in default pigment or finish. */
+static void apply_defaults(Parser *P, Object *o)
+{
+    if (!P->def_texture)
+        return;
+    if (o->cls->csg) {
+        Csg *c = (Csg *)o;
+        for (int i = 0; i < c->n; i++)
+            apply_defaults(P, c->children[i]);
+    }
+    if (!o->texture) {
+        o->texture = P->def_texture;
+        return;
+    }
+    if (o->texture->pigment == &pigment_default || o->texture->finish == &finish_default) {
+        Texture *t = lang_alloc(P, sizeof *t);
+        *t = *o->texture;
+        if (t->pigment == &pigment_default)
+            t->pigment = P->def_texture->pigment;
+        if (t->finish == &finish_default)
+            t->finish = P->def_texture->finish;
+        o->texture = t;
+    }
+}
+
+/* DEFAULT = '#default' '{' { TEXTURE | PIGMENT | FINISH } '}' */
+void item_parse_default(Parser *P)
+{
+    Token open = P->tok;
+    lang_expect(P, '{');
+    Texture *t = lang_alloc(P, sizeof *t);
+    *t = P->def_texture ? *P->def_texture : texture_default;
+    for (;;) {
+        if (P->tok.kind == TOK_TEXTURE) {
+            *t = *tex_parse_texture(P);
+        } else if (P->tok.kind == TOK_PIGMENT) {
+            t->pigment = tex_parse_pigment(P);
+        } else if (P->tok.kind == TOK_FINISH) {
+            t->finish = tex_parse_finish(P);
+        } else {
+            break;
+        }
+    }
+    lang_expect_close(P, '}', "#default", &open);
+    P->def_texture = t;
 }
 
 /* SCENE = { STATEMENT } EOF
@@ -302,6 +371,7 @@ void item_parse_scene(Parser *P)
         default:
             if (obj_starts(P)) { /* every object statement (objects.c) */
                 Object *o = obj_parse(P);
+                apply_defaults(P, o);
                 if (!scene_add_object(P->scene, o))
                     lang_nomem(P);
                 break;
@@ -311,8 +381,6 @@ void item_parse_scene(Parser *P)
                 Binding *b = sym_lookup(&P->tok);
                 if (!b)
                     lang_error(P, "unknown keyword '%s'", P->tok.str);
-                if (b->val.kind == VAL_MACRO)
-                    lang_error(P, "macro calls are not supported yet ('%s')", P->tok.str);
                 lang_error(P, "a %s identifier cannot stand alone here ('%s')",
                            sym_kind_name(b->val.kind), P->tok.str);
             }

@@ -46,7 +46,18 @@
     K(CYLINDER, "cylinder") K(DIFFERENCE, "difference") K(DISC, "disc") \
     K(INTERSECTION, "intersection") K(MERGE, "merge") K(OPEN, "open") \
     K(POLYGON, "polygon") K(SMOOTH_TRIANGLE, "smooth_triangle") K(STURM, "sturm") \
-    K(TORUS, "torus") K(TRIANGLE, "triangle") K(UNION, "union")
+    K(TORUS, "torus") K(TRIANGLE, "triangle") K(UNION, "union") \
+    /* scene-language built-ins (issue 4) */ \
+    K(APPEND, "append") K(ARRAY, "array") K(ASC, "asc") K(BITWISE_AND, "bitwise_and") \
+    K(BITWISE_OR, "bitwise_or") K(BITWISE_XOR, "bitwise_xor") K(CHR, "chr") \
+    K(CLOCK_DELTA, "clock_delta") K(CONCAT, "concat") K(DEFINED, "defined") \
+    K(DIMENSION_SIZE, "dimension_size") K(DIMENSIONS, "dimensions") K(DIV, "div") \
+    K(FILE_EXISTS, "file_exists") K(FRAME_NUMBER, "frame_number") K(FUNCTION, "function") \
+    K(RAND, "rand") K(READ, "read") K(SEED, "seed") K(SELECT, "select") K(STR, "str") \
+    K(STRCMP, "strcmp") K(STRLEN, "strlen") K(STRLWR, "strlwr") K(STRUPR, "strupr") \
+    K(SUBSTR, "substr") K(VAL, "val") K(VAXIS_ROTATE, "vaxis_rotate") K(VSTR, "vstr") \
+    K(VTURBULENCE, "vturbulence") K(WRITE, "write") K(SINH, "sinh") K(COSH, "cosh") \
+    K(TANH, "tanh") K(ASINH, "asinh") K(ACOSH, "acosh") K(ATANH, "atanh")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -63,15 +74,15 @@
 /* POV-Ray words not implemented yet: met anywhere, they give "'union' is
  * not supported yet" instead of a confusing syntax error. */
 #define PT_UNSUPPORTED(X) \
-    X("adaptive") X("agate") X("aperture") X("area_illumination") X("array") \
+    X("adaptive") X("agate") X("aperture") X("area_illumination") \
     X("average") X("bicubic_patch") X("blob") X("blur_samples") \
     X("boxed") X("bozo") X("brick") X("bump_map") X("bumps") \
-    X("caustics") X("chr") X("circular") X("color_map") \
-    X("colour_map") X("concat") X("confidence") X("crackle") \
-    X("crand") X("cubic") X("cylindrical") X("defined") \
+    X("caustics") X("circular") X("color_map") \
+    X("colour_map") X("confidence") X("crackle") \
+    X("crand") X("cubic") X("cylindrical") \
     X("dents") X("dispersion") \
-    X("dispersion_samples") X("fade_color") X("file_exists") X("fisheye") \
-    X("focal_point") X("fog") X("function") X("gradient") X("granite") \
+    X("dispersion_samples") X("fade_color") X("fisheye") \
+    X("focal_point") X("fog") X("gradient") X("granite") \
     X("height_field") X("hexagon") X("image_map") X("interior_texture") \
     X("irid") X("isosurface") X("jitter") \
     X("julia_fractal") X("lambda") X("lathe") X("lemon") X("leopard") \
@@ -82,12 +93,12 @@
     X("parametric") X("photons") X("pigment_map") X("planar") X("poly") \
     X("prism") X("projected_through") X("quadric") X("quartic") \
     X("quick_color") X("radial") X("radiosity") X("radius") X("rainbow") \
-    X("rand") X("ripples") X("seed") X("select") X("sky_sphere") \
+    X("ripples") X("sky_sphere") \
     X("sor") X("sphere_sweep") X("spherical") \
-    X("spline") X("spotted") X("str") X("strcmp") X("strlen") X("strlwr") \
-    X("strupr") X("substr") X("superellipsoid") X("text") X("texture_map") \
+    X("spline") X("spotted") \
+    X("superellipsoid") X("text") X("texture_map") \
     X("tightness") X("turbulence") \
-    X("ultra_wide_angle") X("uv_mapping") X("variance") X("vstr") \
+    X("ultra_wide_angle") X("uv_mapping") X("variance") \
     X("warp") X("waves") X("wood") X("wrinkles")
 
 #endif /* PT_LANG_KEYWORDS_H */
