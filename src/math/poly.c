@@ -38,6 +38,9 @@
  *    roots of a middle scale, lost by both, are recovered by deflating the
  *    quartic by the roots found, and every candidate must be a root of the
  *    original to within rounding (QUARTIC_RESID_EPS);
+ *  - a pair of close roots across which p does not change sign, with p
+ *    above its rounding between them, is a complex pair that rounding made
+ *    real: dropped (drop_false_pairs);
  *  - a split quadratic with a discriminant negative by no more than its own
  *    rounding (QUARTIC_DISC_EPS) is treated as a double root: a grazing ray
  *    is then reported as touching rather than lost (callers at a tangency
@@ -49,7 +52,19 @@
  *    (clustered roots, a wide root range) is kept;
  *  - an isolated root without a sign change (even multiplicity, or a pair
  *    closer than the rounding) is located by bisection on the Sturm count
- *    itself, which needs no sign change. */
+ *    itself, which needs no sign change, and kept only if p is zero there to
+ *    within rounding (QUARTIC_RESID_EPS): near a double root the floating
+ *    sequence can miscount, and the count alone would report a root that
+ *    is not there;
+ *  - for the quartic the floating-point Sturm count is wrong when roots
+ *    cluster more tightly than about sqrt(eps) (the sequence's last members
+ *    are then of the size of their own rounding: a thin torus has root
+ *    pairs 1e-6 apart), so its roots are checked against the monotone
+ *    pieces of p between the roots of p' (one sign change, one root): a
+ *    piece whose root the count missed gets it, a second root in one piece
+ *    or a root in a piece without a sign change is dropped, and a critical
+ *    point where p is zero within rounding is a double root
+ *    (quartic_monotone_guard). */
 #include "math/poly.h"
 
 #include <float.h>
@@ -72,12 +87,15 @@
 #define QUARTIC_RANGE_GUARD 1e3
 /* A polished root's residual |p(x)| may be this multiple of the rounding
  * bound eps sum |c_i| |x|^i (a root of a multiple pair stalls above 1). */
-#define QUARTIC_RESID_EPS (1e4 * DBL_EPSILON)
+#define QUARTIC_RESID_EPS (64 * DBL_EPSILON)
+/* Consecutive closed-form roots closer than this (relative to the scale of
+ * the roots) are checked for a sign change of p between them. */
+#define QUARTIC_PAIR_CHECK 1e-3
 /* Two candidate roots this close (relative) are the same root. */
 #define QUARTIC_SAME_ROOT 1e-6
 /* A Sturm remainder coefficient below this multiple of the rounding of the
  * terms summed into it is noise (see the file comment). */
-#define STURM_ZERO_EPS (32 * DBL_EPSILON)
+#define STURM_ZERO_EPS (4 * DBL_EPSILON)
 /* Bisection stops when an interval is this narrow relative to its ends: it
  * then holds a cluster no double can separate. */
 #define STURM_WIDTH_EPS (4 * DBL_EPSILON)
@@ -329,6 +347,33 @@ static int deflate_rest(const double c[5], double r[4], int k)
     return k;
 }
 
+/* Near-double guard of the closed form: two close roots r1 < r2 of a real
+ * pair have p(mid) of the opposite sign to p just outside them.  When
+ * Ferrari's rounded split quadratic reports a pair where p keeps its sign
+ * (a complex pair close to the axis: a ray just missing a torus), and
+ * |p(mid)| is above the rounding, the pair is dropped.  r is sorted here;
+ * returns the new count. */
+static int drop_false_pairs(const double c[5], double *r, int n, double scale)
+{
+    sort_roots(r, n);
+    for (int i = 0; i + 1 < n; i++) {
+        double g = r[i + 1] - r[i];
+        if (!(g <= QUARTIC_PAIR_CHECK * fmax(scale, fabs(r[i]))))
+            continue;
+        double mid = 0.5 * (r[i] + r[i + 1]);
+        double fm = poly_eval(c, 4, mid, NULL);
+        double fo0 = poly_eval(c, 4, r[i] - g, NULL), fo1 = poly_eval(c, 4, r[i + 1] + g, NULL);
+        bool same = (fm < 0.0) == (fo0 < 0.0) && (fm < 0.0) == (fo1 < 0.0);
+        if (same && g > 0.0 && !is_root(c, 4, mid)) {
+            for (int j = i; j + 2 < n; j++)
+                r[j] = r[j + 2];
+            n -= 2;
+            i--;
+        }
+    }
+    return n;
+}
+
 /* Ferrari on c (degree 4, c[0] != 0, c[4] != 0): roots polished on c. */
 static int quartic_ferrari(const double c[5], double r[4], double *scale)
 {
@@ -387,6 +432,7 @@ int poly_quartic_closed(const double c[5], double lo, double hi, double roots[4]
             cc[3 - deg + i] = c[4 - deg + i];
         n = poly_solve_cubic(cc, r);
     }
+    n = drop_false_pairs(c, r, n, s);
     int k = 0;
     for (int i = 0; i < n; i++)
         if (r[i] >= lo && r[i] <= hi)
@@ -512,9 +558,12 @@ static bool too_narrow(double a, double b)
     return b - a <= STURM_WIDTH_EPS * fmax(fabs(a), fabs(b)) || b - a < DBL_MIN;
 }
 
-/* One root in (a, b] (va - vb == 1): locate it. */
-static double sturm_refine(const SturmCtx *S, double a, double b, int va)
+/* One root in (a, b] (va - vb == 1): locate it.  *ok is false when p does
+ * not change sign there and is not zero to within rounding at the point the
+ * count leads to: a miscount of the floating-point sequence, not a root. */
+static double sturm_refine(const SturmCtx *S, double a, double b, int va, bool *ok)
 {
+    *ok = true;
     const SturmPoly *p = &S->seq[0];
     double fa = poly_eval(p->c, p->n, a, NULL), fb = poly_eval(p->c, p->n, b, NULL);
     if (fb == 0.0)
@@ -531,7 +580,9 @@ static double sturm_refine(const SturmCtx *S, double a, double b, int va)
             va = sturm_changes(S->seq, S->ns, a);
         }
     }
-    return 0.5 * (a + b);
+    double x = 0.5 * (a + b);
+    *ok = is_root(p->c, p->n, x);
+    return x;
 }
 
 static void sturm_isolate(SturmCtx *S, double a, double b, int va, int vb, int depth)
@@ -540,8 +591,10 @@ static void sturm_isolate(SturmCtx *S, double a, double b, int va, int vb, int d
     if (count <= 0)
         return;
     if (count == 1) {
-        if (S->nr < S->cap)
-            S->roots[S->nr++] = sturm_refine(S, a, b, va);
+        bool ok;
+        double x = sturm_refine(S, a, b, va, &ok);
+        if (ok && S->nr < S->cap)
+            S->roots[S->nr++] = x;
         return;
     }
     if (depth >= STURM_MAX_DEPTH || too_narrow(a, b)) {
@@ -584,7 +637,96 @@ int poly_sturm_roots(const double *c, int n, double lo, double hi, double *roots
     return k;
 }
 
+/* The guard of poly_quartic_sturm: between consecutive critical points
+ * (roots of p', a cubic) p is monotone, so a piece whose ends differ in sign
+ * holds exactly one root.  Make the candidate list agree: add the root of a
+ * piece that has none (rtsafe), drop a second candidate in one piece. */
+static int quartic_monotone_guard(const double c[5], double lo, double hi, double *cand, int n)
+{
+    /* Critical points from both cubic solvers (the closed form loses the
+     * small ones of a wide-range cubic, the floating Sturm count the close
+     * ones): an extra split point keeps every piece monotone. */
+    double dc[4] = {4.0 * c[0], 3.0 * c[1], 2.0 * c[2], c[3]}, crit[6];
+    int nc = poly_solve_cubic(dc, crit);
+    nc += poly_sturm_roots(dc, 3, lo, hi, crit + nc);
+    sort_roots(crit, nc);
+    double x[8];
+    int nx = 0;
+    x[nx++] = lo;
+    for (int i = 0; i < nc; i++)
+        if (crit[i] > lo && crit[i] < hi && crit[i] > x[nx - 1])
+            x[nx++] = crit[i];
+    x[nx++] = hi;
+    SturmPoly p;
+    p.n = 4;
+    for (int i = 0; i <= 4; i++)
+        p.c[i] = c[i];
+    double out[4];
+    int k = 0;
+    for (int i = 0; i + 1 < nx; i++) {
+        if (x[i + 1] == x[i])
+            continue;
+        double fa = poly_eval(c, 4, x[i], NULL), fb = poly_eval(c, 4, x[i + 1], NULL);
+        bool change = fa != 0.0 && fb != 0.0 && (fa < 0.0) != (fb < 0.0);
+        if (!change) {
+            /* No simple root here; a double root can only sit at an end
+             * that is a critical point, added below. */
+            continue;
+        }
+        int found = 0;
+        for (int j = 0; j < n && !found; j++) {
+            bool in = cand[j] >= x[i] && (cand[j] < x[i + 1] || (i + 2 == nx && cand[j] <= x[i + 1]));
+            if (in && k < 4) {
+                out[k++] = cand[j];
+                found = 1; /* one root per monotone piece */
+            }
+        }
+        if (!found && k < 4)
+            out[k++] = rtsafe(&p, x[i], x[i + 1], fa);
+    }
+    /* A critical point where p vanishes to within rounding is a double root
+     * (a tangency), reported twice as the closed form does: with no root
+     * found next to it, add it twice; with one (the rounded sign of p there
+     * made one side look like a crossing), add that one again.  "Next to"
+     * is within the distance a perturbation of p by its rounding moves a
+     * double root: 2 sqrt(QUARTIC_RESID_EPS M / |p''/2|). */
+    for (int i = 1; i + 1 < nx && k + 1 <= 4; i++) {
+        if (!is_root(c, 4, x[i]))
+            continue;
+        double M = 0.0, ax = fabs(x[i]);
+        for (int j = 0; j <= 4; j++)
+            M = M * ax + fabs(c[j]);
+        double h = fabs(6.0 * c[0] * x[i] * x[i] + 3.0 * c[1] * x[i] + c[2]);
+        double near = 2.0 * sqrt(QUARTIC_RESID_EPS * M / fmax(h, DBL_MIN));
+        int cnt = 0, at = -1;
+        for (int j = 0; j < k; j++)
+            if (fabs(out[j] - x[i]) <= near) {
+                cnt++;
+                at = j;
+            }
+        if (cnt == 0 && k + 2 <= 4) {
+            out[k++] = x[i];
+            out[k++] = x[i];
+        } else if (cnt == 1) {
+            out[k] = out[at];
+            k++;
+        }
+    }
+    for (int i = 0; i < k; i++)
+        cand[i] = out[i];
+    sort_roots(cand, k);
+    return k;
+}
+
 int poly_quartic_sturm(const double c[5], double lo, double hi, double roots[4])
 {
-    return poly_sturm_roots(c, 4, lo, hi, roots);
+    double m[5], s;
+    if (poly_normalise(c, 4, m, &s) < 4)
+        return poly_sturm_roots(c, 4, lo, hi, roots);
+    int n = poly_sturm_roots(c, 4, lo, hi, roots);
+    /* Every root lies within 2 s (Fujiwara's bound with s >= the bound). */
+    double a = fmax(lo, -2.5 * s), b = fmin(hi, 2.5 * s);
+    if (!(a <= b))
+        return n;
+    return quartic_monotone_guard(c, a, b, roots, n);
 }

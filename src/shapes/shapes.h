@@ -6,6 +6,10 @@
 
 #include "scene/scene.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 extern const ObjectClass sphere_class;
 extern const ObjectClass plane_class;
 extern const ObjectClass box_class;
@@ -85,4 +89,7 @@ BBox shape_disc_bounds(Vec3 c, Vec3 u, double r);
 /* Parameter of the point of the ray o + t d nearest to c (d != 0). */
 double shape_ray_nearest(Vec3 o, Vec3 d, Vec3 c);
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* PT_SHAPES_H */
