@@ -8,10 +8,12 @@ POV_LOG_COMPILER = env POVTRACE=$(abs_top_builddir)/povtrace$(EXEEXT) \
 CONFORMANCE_SCENES = \
 	scenes/ambient.pov \
 	scenes/antialias.pov \
+	scenes/antialias_am2.pov \
 	scenes/background.pov \
 	scenes/basics.pov \
 	scenes/brilliance.pov \
 	scenes/camera.pov \
+	scenes/camera_direction.pov \
 	scenes/checker.pov \
 	scenes/colors_inc.pov \
 	scenes/expressions.pov \
