@@ -44,3 +44,5 @@ EXTRA_DIST += tests/conformance/selftest.sh
 # The references must still be POV-Ray's renders of the scenes as committed.
 TESTS += tests/conformance/refs-current.sh
 EXTRA_DIST += tests/conformance/refs-current.sh
+# povtrace's renders and the difference images, kept for debugging.
+CLEANFILES += conformance/*.png
