@@ -7,6 +7,8 @@ tests_unit_test_lexer_LDADD = $(PT_LIBS)
 tests_unit_test_expr_SOURCES = tests/unit/test_expr.c
 tests_unit_test_expr_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_lexer tests/unit/test_expr tests/errors/run.sh tests/errors/sanity.sh \
-	tests/errors/camera.sh
+	tests/errors/camera.sh tests/lang/compare.sh
+EXTRA_DIST += tests/lang/compare.sh tests/lang/directives.pov tests/lang/values.pov \
+	tests/lang/rand.pov tests/lang/includes.pov
 EXTRA_DIST += tests/errors/run.sh tests/errors/sanity.sh tests/errors/sanity.pov.in \
 	tests/errors/camera.sh tests/errors/camera_check.py

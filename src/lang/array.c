@@ -27,8 +27,9 @@ static void parse_init(Parser *P, Array *a, int d, int base, int stride)
         if (d + 1 < a->ndims) {
             parse_init(P, a, d + 1, base + i * sub, sub);
         } else {
+            Token at = P->tok;
             Value v = item_parse_rvalue(P);
-            a->elem[base + i] = v;
+            array_store(P, a, &a->elem[base + i], &v, &at);
         }
         i++;
         if (!lang_accept(P, ','))
@@ -112,10 +113,16 @@ const Value *array_rvalue(Parser *P, Array *a)
     return v;
 }
 
-void array_store(Parser *P, Value *slot, const Value *v, const Token *at)
+static bool numeric(ValKind k) { return k == VAL_FLOAT || k == VAL_VECTOR || k == VAL_COLOUR; }
+
+void array_store(Parser *P, Array *a, Value *slot, const Value *v, const Token *at)
 {
-    (void)P;
-    (void)at;
+    /* POV-Ray 3.7 arrays hold one kind of element (numbers mix freely). */
+    if (a->kind != VAL_NONE && a->kind != v->kind && !(numeric(a->kind) && numeric(v->kind)))
+        lang_error_at(P, at, PT_ERR_PARSE, "cannot store a %s in an array of %ss",
+                      sym_kind_name(v->kind), sym_kind_name(a->kind));
+    if (a->kind == VAL_NONE)
+        a->kind = v->kind;
     *slot = *v;
 }
 

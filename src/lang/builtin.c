@@ -5,6 +5,7 @@
  * bitwise_and/or/xor, vaxis_rotate, and the read-only values clock_delta
  * and frame_number.  Behaviour checked against POV-Ray 3.7 with #debug. */
 #include <ctype.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -250,7 +251,10 @@ static double new_stream(Parser *P, double start)
         P->rng = nr;
         P->caprng = ncap;
     }
-    P->rng[P->nrng] = (unsigned)(long long)start;
+    /* As x86's truncating conversion does in povray: out of int range
+     * (or NaN) gives INT_MIN. */
+    int i = (start > -2147483649.0 && start < 2147483648.0) ? (int)start : INT_MIN;
+    P->rng[P->nrng] = (unsigned)i;
     return P->nrng++;
 }
 

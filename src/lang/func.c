@@ -46,6 +46,8 @@ static double math2(int op, double a, double b)
 
 double func_eval(const PtFunc *f, const double *args)
 {
+    if (f->unsupported)
+        return NAN;
     double st[FUNC_MAX_STACK];
     int sp = 0;
     const int *c = f->code;

@@ -42,6 +42,10 @@ typedef struct PtFunc {
     const double *consts;
     const struct PtFunc *const *calls; /* functions this one calls */
     int max_stack;                     /* deepest evaluation stack needed */
+    /* Non-NULL: the function needs something not implemented yet (one of
+     * POV-Ray's internal functions, a pattern function); the parser
+     * refuses to call it with this text and func_eval gives NaN. */
+    const char *unsupported;
 } PtFunc;
 
 /* Deepest evaluation stack a function may need (the compiler refuses

@@ -3,6 +3,7 @@
  * declared floats become constants (their value at that time, as in
  * POV-Ray), calls of other functions are resolved to their PtFunc.  Also
  * the call of a function from an ordinary expression: F(1, 2, 3). */
+#include <stdio.h>
 #include <string.h>
 
 #include "lang/func.h"
@@ -19,6 +20,7 @@ typedef struct FC {
     Intern *params[FUNC_MAX_PARAMS];
     int nparams;
     int sp, maxsp;
+    const char *poison; /* calls an unsupported function (PtFunc.unsupported) */
 } FC;
 
 static void fc_expr(FC *c);
@@ -118,17 +120,31 @@ static int math_op(int kind, int *nargs)
 }
 
 /* A call of another function: F '(' args ')'. */
+static _Noreturn void internal_error(Parser *P, const Token *name, const PtFunc *g)
+{
+    lang_error_at(P, name, PT_ERR_UNSUPPORTED, "function '%s' is not supported yet: it uses %s",
+                  name->str, g->unsupported);
+}
+
 static void fc_call(FC *c, const PtFunc *g, const Token *name)
 {
     Parser *P = c->P;
+    if (g->unsupported && !c->poison)
+        c->poison = g->unsupported; /* compiles; calling the result is the error */
     lang_advance(P);
     int n = fc_args(c, name->str);
-    if (n != g->nparams)
+    if (n != g->nparams && !g->unsupported)
         lang_error_at(P, name, PT_ERR_PARSE, "function '%s' takes %d argument%s, not %d",
                       name->str, g->nparams, g->nparams == 1 ? "" : "s", n);
     if (c->ncalls == c->capcalls)
         c->calls = grow(P, (void *)c->calls, &c->capcalls, sizeof *c->calls);
     c->calls[c->ncalls] = g;
+    if (g->unsupported) { /* never run: keep the stack shape */
+        for (int i = 0; i < n; i++)
+            emit(c, FOP_NEG);
+        stack(c, 1 - n);
+        return;
+    }
     emit(c, FOP_CALL);
     emit(c, c->ncalls++);
     stack(c, 1 - n);
@@ -315,6 +331,36 @@ static void fc_expr(FC *c)
     lang_leave(P);
 }
 
+/* A body povtrace cannot compile yet: `internal(N)` (functions.inc) or a
+ * pattern/pigment function.  Skips it up to the function's '}' and says
+ * what it is; NULL for an ordinary expression. */
+static const char *unsupported_body(Parser *P)
+{
+    char buf[96];
+    if (P->tok.kind == TOK_IDENT && strcmp(P->tok.str, "internal") == 0) {
+        const Cursor *cu = &P->cur[P->ncur - 1];
+        const Token *t = &P->files[cu->file]->toks[cu->pos];
+        snprintf(buf, sizeof buf, "POV-Ray's internal function %g",
+                 t[0].kind == '(' && t[1].kind == TOK_NUMBER ? t[1].num : -1.0);
+    } else if (P->tok.kind == TOK_PIGMENT || P->tok.kind == TOK_TRANSFORM ||
+               (P->tok.kind == TOK_IDENT && strcmp(P->tok.str, "pattern") == 0)) {
+        snprintf(buf, sizeof buf, "a '%s' function", P->tok.str);
+    } else {
+        return NULL;
+    }
+    lang_unread(P);
+    Cursor *cu = &P->cur[P->ncur - 1];
+    const Token *t = P->files[cu->file]->toks;
+    for (int level = 0; t[cu->pos].kind != TOK_EOF && cu->pos != cu->end; cu->pos++) {
+        if (t[cu->pos].kind == '{')
+            level++;
+        else if (t[cu->pos].kind == '}' && level-- == 0)
+            break;
+    }
+    lang_advance(P);
+    return arena_strdup(&P->scene->arena, buf);
+}
+
 /* FUNCTION = function [ '(' IDENT { ',' IDENT } ')' ] '{' F_EXPR '}' */
 Value func_parse(Parser *P)
 {
@@ -344,15 +390,21 @@ Value func_parse(Parser *P)
     }
     Token open = P->tok;
     lang_expect(P, '{');
-    if (P->tok.kind == TOK_PIGMENT || P->tok.kind == TOK_UNSUPPORTED)
-        lang_error(P, "'function { %s ... }' is not supported yet", P->tok.str);
-    if (P->tok.kind == TOK_IDENT && strcmp(P->tok.str, "internal") == 0)
-        lang_error(P, "POV-Ray's internal functions ('internal(N)', functions.inc) are not "
-                      "supported yet");
+    const char *why = unsupported_body(P);
+    if (why) {
+        lang_expect_close(P, '}', "function", &open);
+        PtFunc *f = lang_alloc(P, sizeof *f);
+        f->unsupported = why;
+        f->nparams = c.nparams;
+        Value v = {.kind = VAL_FUNCTION};
+        v.p.fn = f;
+        return v;
+    }
     fc_expr(&c);
     emit(&c, FOP_RET);
     lang_expect_close(P, '}', "function", &open);
     PtFunc *f = lang_alloc(P, sizeof *f);
+    f->unsupported = c.poison;
     f->nparams = c.nparams;
     f->ncode = c.n;
     f->max_stack = c.maxsp;
@@ -370,6 +422,8 @@ Value func_parse(Parser *P)
 Num func_call_expr(Parser *P, const PtFunc *f)
 {
     Token name = P->tok;
+    if (f->unsupported)
+        internal_error(P, &name, f);
     lang_advance(P);
     Token open = P->tok;
     lang_expect(P, '(');

@@ -236,7 +236,9 @@ static Value rvalue_expression(Parser *P)
             else col.t = f;
         }
         v.kind = VAL_COLOUR;
-        Num cn = {5, true, {col.r, col.g, col.b, col.f, col.t}};
+        /* POV-Ray stores colours in single precision (seen in the last
+         * digits of colors.inc's CRGB2HSV results). */
+        Num cn = {5, true, {(float)col.r, (float)col.g, (float)col.b, (float)col.f, (float)col.t}};
         v.num = cn;
     } else {
         v.kind = n.dim == 1 ? VAL_FLOAT : VAL_VECTOR;

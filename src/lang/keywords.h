@@ -57,7 +57,10 @@
     K(STRCMP, "strcmp") K(STRLEN, "strlen") K(STRLWR, "strlwr") K(STRUPR, "strupr") \
     K(SUBSTR, "substr") K(VAL, "val") K(VAXIS_ROTATE, "vaxis_rotate") K(VSTR, "vstr") \
     K(VTURBULENCE, "vturbulence") K(WRITE, "write") K(SINH, "sinh") K(COSH, "cosh") \
-    K(TANH, "tanh") K(ASINH, "asinh") K(ACOSH, "acosh") K(ATANH, "atanh")
+    K(TANH, "tanh") K(ASINH, "asinh") K(ACOSH, "acosh") K(ATANH, "atanh") \
+    K(CAUSTICS, "caustics") K(DISPERSION, "dispersion") \
+    K(DISPERSION_SAMPLES, "dispersion_samples") K(FADE_COLOR, "fade_color") \
+    K(FADE_COLOUR, "fade_colour")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -77,11 +80,11 @@
     X("adaptive") X("agate") X("aperture") X("area_illumination") \
     X("average") X("bicubic_patch") X("blob") X("blur_samples") \
     X("boxed") X("bozo") X("brick") X("bump_map") X("bumps") \
-    X("caustics") X("circular") X("color_map") \
+    X("circular") X("color_map") \
     X("colour_map") X("confidence") X("crackle") \
     X("crand") X("cubic") X("cylindrical") \
-    X("dents") X("dispersion") \
-    X("dispersion_samples") X("fade_color") X("fisheye") \
+    X("dents") \
+    X("fisheye") \
     X("focal_point") X("fog") X("gradient") X("granite") \
     X("height_field") X("hexagon") X("image_map") X("interior_texture") \
     X("irid") X("isosurface") X("jitter") \

@@ -129,6 +129,7 @@ typedef struct Array {
     int ndims;
     int dims[5];
     int n;
+    ValKind kind;        /* of the elements set so far (VAL_NONE: none) */
     Value *elem;         /* kind VAL_NONE = not initialised yet */
 } Array;
 
@@ -304,7 +305,7 @@ Value array_parse(Parser *P);         /* at 'array' */
 Value *array_lvalue(Parser *P, Array *a);
 /* The lookahead is an array identifier: its subscripted element (set). */
 const Value *array_rvalue(Parser *P, Array *a);
-void array_store(Parser *P, Value *slot, const Value *v, const Token *at);
+void array_store(Parser *P, Array *a, Value *slot, const Value *v, const Token *at);
 /* The value of the identifier in the lookahead (an array element when
  * subscripted), consumed; undeclared is an error. */
 const Value *sym_value(Parser *P);

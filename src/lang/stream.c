@@ -226,6 +226,23 @@ static void do_include(Parser *P, const Token *d)
  * LVALUE = IDENT { '[' FLOAT ']' } */
 static void do_declare(Parser *P, bool global)
 {
+    /* POV-Ray 3.7: '#declare deprecated [once] "message" IDENT = ...' (the
+     * warning on use is not given). */
+    if (P->tok.kind == TOK_IDENT && strcmp(P->tok.str, "deprecated") == 0) {
+        const Cursor *c = &P->cur[P->ncur - 1];
+        const Token *next = &P->files[c->file]->toks[c->pos];
+        if (next->kind == TOK_STRING || (next->kind == TOK_IDENT && strcmp(next->str, "once") == 0)) {
+            P->no_macro = true;
+            lang_advance(P);
+            if (P->tok.kind == TOK_IDENT)
+                lang_advance(P); /* once */
+            if (P->tok.kind != TOK_STRING)
+                lang_error(P, "message string expected after 'deprecated'");
+            P->no_macro = true;
+            lang_advance(P);
+            P->no_macro = false;
+        }
+    }
     if (P->tok.kind != TOK_IDENT) {
         char b[128];
         if (P->tok.kind > TOK_UNSUPPORTED || P->tok.kind == TOK_UNSUPPORTED)
@@ -240,7 +257,7 @@ static void do_declare(Parser *P, bool global)
         lang_expect(P, '=');
         Token at = P->tok;
         Value v = item_parse_rvalue(P);
-        array_store(P, slot, &v, &at);
+        array_store(P, b->val.p.arr, slot, &v, &at);
         lang_accept(P, ';');
         return;
     }

@@ -255,12 +255,30 @@ Interior *tex_parse_interior(Parser *P)
         lang_advance(P);
     } else {
         *in = interior_default;
+        /* POV-Ray's defaults for what scene.c leaves zero. */
+        if (in->dispersion == 0.0)
+            in->dispersion = 1.0;
+        if (in->dispersion_samples == 0)
+            in->dispersion_samples = 7;
     }
-    while (P->tok.kind != '}') {
-        if (lang_accept(P, TOK_IOR))
-            in->ior = expr_float(P);
-        else
+    for (;;) {
+        int k = P->tok.kind;
+        if (k == '}')
+            break;
+        if (k != TOK_IOR && k != TOK_FADE_DISTANCE && k != TOK_FADE_POWER && k != TOK_CAUSTICS &&
+            k != TOK_DISPERSION && k != TOK_DISPERSION_SAMPLES && k != TOK_FADE_COLOR &&
+            k != TOK_FADE_COLOUR)
             unexpected(P, "interior");
+        lang_advance(P);
+        switch (k) {
+        case TOK_IOR: in->ior = expr_float(P); break;
+        case TOK_FADE_DISTANCE: in->fade_distance = expr_float(P); break;
+        case TOK_FADE_POWER: in->fade_power = expr_float(P); break;
+        case TOK_CAUSTICS: in->caustics = expr_float(P); break;
+        case TOK_DISPERSION: in->dispersion = expr_float(P); break;
+        case TOK_DISPERSION_SAMPLES: in->dispersion_samples = (int)expr_float(P); break;
+        default: in->fade_colour = colour_rgb(expr_colour(P)); break;
+        }
     }
     lang_expect_close(P, '}', "interior", &open);
     return in;

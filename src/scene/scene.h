@@ -97,6 +97,13 @@ typedef struct Finish {
 
 typedef struct Interior {
     double ior; /* default 1.0 */
+    /* Parsed and kept for the renderer (not used by it yet): */
+    double fade_distance; /* default 0 (no fading) */
+    double fade_power;    /* default 0 */
+    Rgb fade_colour;      /* default black */
+    double caustics;      /* default 0 */
+    double dispersion;    /* default 1 (none) */
+    int dispersion_samples; /* default 7 */
 } Interior;
 
 typedef struct Texture {
