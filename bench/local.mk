@@ -7,3 +7,22 @@ bench: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
 	@echo "== start-up =="
 	@sh $(srcdir)/bench/startup.sh $(abs_builddir) | tee bench/startup.txt
 .PHONY: bench
+
+# Quartic solver chart: speed vs accuracy of the closed-form and Sturm
+# quartics (bench/solvers.sh writes bench/out/solvers.{txt,png}).
+noinst_PROGRAMS += bench/solvers
+bench_solvers_SOURCES = bench/solvers.c
+bench_solvers_LDADD = $(PT_LIBS)
+BENCH_SOLVERS_DEPS = bench/solvers$(EXEEXT)
+if HAVE_CGAL
+noinst_PROGRAMS += bench/solvers_exact
+bench_solvers_exact_SOURCES = bench/solvers_exact.cpp
+bench_solvers_exact_LDADD = -lmpfr -lgmp
+BENCH_SOLVERS_DEPS += bench/solvers_exact$(EXEEXT)
+endif
+EXTRA_DIST += bench/solvers.sh
+bench-solvers: $(BENCH_SOLVERS_DEPS)
+	@echo "== quartic solvers =="
+	@sh $(srcdir)/bench/solvers.sh $(abs_builddir)
+bench: bench-solvers
+.PHONY: bench-solvers
