@@ -85,21 +85,33 @@ static void append_context(char *out, size_t cap, const SourceFile *f, int line,
     out[used] = '\0';
 }
 
-/* For each macro being expanded, innermost first: "file:line:col: note:
- * in macro 'M' called from here", its line and a caret. */
+/* Notes shown for one error at most; the rest are counted. */
+#define DIAG_MAX_NOTES 4
+
+static int note_depth(const MacroNote *n) { return n ? n->depth : 0; }
+
+/* For each macro call in progress when the error's tokens were read,
+ * innermost first: "file:line:col: note: in macro 'M' called from here",
+ * its line and a caret. */
 static void append_macro_notes(const Parser *P, char *out, size_t cap)
 {
-    for (int i = P->ncur - 1; i >= 0; i--) {
-        const Cursor *c = &P->cur[i];
-        if (!c->mac)
-            continue;
-        const Token *t = &c->call;
-        const SourceFile *f = P->files[t->file];
+    const MacroNote *n = P->chain;
+    if (note_depth(P->tok_chain) > note_depth(n))
+        n = P->tok_chain;
+    if (note_depth(P->prev_chain) > note_depth(n))
+        n = P->prev_chain;
+    for (int shown = 0; n; n = n->up, shown++) {
         size_t used = strlen(out);
+        if (shown == DIAG_MAX_NOTES) {
+            snprintf(out + used, cap - used, "\nnote: ... and %d more macro calls", n->depth);
+            return;
+        }
+        const Token *t = &n->call;
+        const SourceFile *f = P->files[t->file];
         if (used + 64 >= cap)
             return;
         snprintf(out + used, cap - used, "\n%s:%d:%d: note: in macro '%s' called from here",
-                 f->name, t->line, t->col, c->mac->name->name);
+                 f->name, t->line, t->col, n->mac->name->name);
         append_context(out, cap, f, t->line, t->col);
     }
 }

@@ -124,6 +124,16 @@ typedef struct Macro {
     bool *optional;      /* parameter declared with `optional` */
 } Macro;
 
+/* One macro call in progress, for "note: in macro 'M' called from here";
+ * nodes are shared (a persistent stack) so the chain in force when a
+ * token was read survives the macro's end. */
+typedef struct MacroNote {
+    Token call;
+    const Macro *mac;
+    struct MacroNote *up;
+    int depth;
+} MacroNote;
+
 /* An array: n elements of dims[0] x dims[1] ... (row major). */
 typedef struct Array {
     int ndims;
@@ -181,7 +191,7 @@ typedef struct Parser {
     int nfiles, capfiles;
     Intern **itab;             /* intern hash table (malloc'd) */
     size_t icap, icount;
-    Cursor cur[LANG_MAX_INCLUDE];
+    Cursor cur[LANG_MAX_INCLUDE + LANG_MAX_MACRO_DEPTH]; /* files and macro bodies */
     int ncur;
     CondFrame conds[LANG_MAX_COND];
     int nconds;
@@ -203,6 +213,8 @@ typedef struct Parser {
     unsigned *rng;             /* seed() streams: LCG states (malloc'd) */
     int nrng, caprng;
     int macro_depth;           /* macro cursors on the stack */
+    MacroNote *chain;          /* macro calls in progress, innermost first */
+    MacroNote *tok_chain, *prev_chain; /* ... when P->tok / P->prev were read */
     struct LangFile *fh;       /* #fopen handles (dirio.c) */
     const Texture *def_texture; /* #default, NULL: the built-in one */
     bool have_pending;         /* expr: the next primary is `pending` ... */

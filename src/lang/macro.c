@@ -148,6 +148,12 @@ void macro_invoke(Parser *P, const Macro *m)
     c->mac = m;
     c->call = call;
     P->macro_depth++;
+    MacroNote *note = lang_tmp_alloc(P, sizeof *note);
+    note->call = call;
+    note->mac = m;
+    note->up = P->chain;
+    note->depth = P->chain ? P->chain->depth + 1 : 1;
+    P->chain = note;
     for (int i = 0; i < n; i++) {
         if (refs[i])
             sym_define_alias(P, m->params[i], refs[i]);

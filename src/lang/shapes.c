@@ -99,7 +99,7 @@ static Object *parse_polygon(Parser *P)
     Object *o = polygon_new(&P->scene->arena, pts, n, &st, &unclosed);
     if (st == POLYGON_NOMEM)
         lang_nomem(P);
-    if (st != POLYGON_OK)
+    if (st != POLYGON_OK && st != POLYGON_NOT_PLANAR)
         lang_error_at(P, &nt, PT_ERR_PARSE, "the points of a polygon must not all lie on one line");
     return o;
 }

@@ -22,7 +22,7 @@ const char *lang_dir_name(int sub) { return sub >= 0 && sub < DIR_COUNT ? dir_na
 
 void lang_stream_push(Parser *P, int f)
 {
-    if (P->ncur == LANG_MAX_INCLUDE)
+    if (P->ncur == LANG_MAX_INCLUDE + LANG_MAX_MACRO_DEPTH)
         lang_error(P, "include files nested too deep (more than %d)", LANG_MAX_INCLUDE);
     Cursor *c = &P->cur[P->ncur++];
     memset(c, 0, sizeof *c);
@@ -43,8 +43,10 @@ static void pop_cursor(Parser *P)
         const Token *at = &P->conds[P->nconds - 1].at;
         lang_error_at(P, at, PT_ERR_PARSE, "'#%s' without matching '#end'", dir_names[at->sub]);
     }
-    if (c->mac)
+    if (c->mac) {
         P->macro_depth--;
+        P->chain = P->chain->up;
+    }
     P->ncur--;
     sym_pop_scope(P);
     P->scope--;
@@ -80,7 +82,9 @@ void lang_advance(Parser *P)
 {
     bool protect = P->ncur == P->nomac_cur && P->cur[P->ncur - 1].pos == P->nomac_pos;
     P->prev = P->tok;
+    P->prev_chain = P->tok_chain;
     P->tok = raw_next(P);
+    P->tok_chain = P->chain;
     if (P->tok.kind == '{')
         P->brace++;
     else if (P->tok.kind == '}')

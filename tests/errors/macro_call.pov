@@ -1,2 +1,3 @@
 #include "colors.inc"
-#declare C = CH2RGB(120);
+#macro M(A, B) A + B #end
+#declare C = M(1);

@@ -1,3 +1,3 @@
 #declare I = 0;
 #while (I < 3)
-#end
+  #declare I = I + 1;

@@ -1,0 +1,3 @@
+#declare A = array[2];
+#declare A[0] = 1;
+#declare A[1] = "two";

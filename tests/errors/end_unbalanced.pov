@@ -1,0 +1,2 @@
+#declare I = 1;
+#end

@@ -1,0 +1,1 @@
+#fopen F "/etc/povtrace-test.txt" write

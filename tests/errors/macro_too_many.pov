@@ -1,0 +1,2 @@
+#macro One(A) A #end
+#declare B = One(1, 2);

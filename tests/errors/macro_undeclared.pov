@@ -1,0 +1,4 @@
+#macro Area(R)
+  pi * R * Rr
+#end
+#declare A = Area(2);
