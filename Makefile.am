@@ -21,6 +21,12 @@ TESTS =
 EXTRA_DIST =
 CLEANFILES =
 
+# Every test runs under a time limit, so a hang fails the test instead of
+# stalling the suite (the harness applies LOG_COMPILER to tests without a
+# registered extension: unit programs and .sh scripts).
+TEST_TIMEOUT = timeout -k 10 600
+LOG_COMPILER = $(TEST_TIMEOUT)
+
 # Libraries every program linking libpovtrace needs.
 PT_LIBS = libpovtrace.a $(PNG_LIBS) $(PTHREAD_LIBS) -ldl -lm
 
