@@ -214,7 +214,8 @@ int main(void)
     bad("<1,2>.z", "no component");
     bad("1 +", "expected but found end of file");
     bad("sin(1,2)", "too many arguments");
-    bad("concat(\"a\")", "'concat' is not supported yet");
+    bad("concat(\"a\")", "expression expected but found 'concat'");
+    bad("vturbulence(1, 2, 3, <0, 0, 0>)", "'vturbulence' is not supported yet");
     {
         /* the depth guard: 10000 nested parentheses must fail cleanly */
         static char deep[20002];
