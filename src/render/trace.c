@@ -46,9 +46,13 @@ bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, dou
     return found;
 }
 
-/* POV-Ray's grey intensity, used as the weight of a transmitted ray
- * (measured: the first rgbf <.5,.05,.05,.5> crossing bails out at
- * adc_bailout .0918 = .297*.25 + .589*.025 + .114*.025). */
+/* POV-Ray's grey intensity.  A transmitted ray is traced only if both the
+ * grey of the surface's (filter * pigment + transmit) and the ray's weight
+ * times its largest channel exceed adc_bailout; the child's weight is the
+ * latter.  Measured on a stack of rgbf <.5,.05,.05,.5> planes: the ray
+ * behind the first plane stops at adc .0918 = .297*.25 + .589*.025 +
+ * .114*.025, the next ones at .0625, .0156, .0039 (= .25^n); with
+ * <.05,.5,.05> the first at .1575. */
 static double grey(Rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
 
 static double interior_ior(const Object *o)
@@ -243,8 +247,8 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int le
     /* Transmission. */
     if (pc.f > 0.0 || pc.t > 0.0) {
         Rgb tf = rgb(pc.f * prgb.r + pc.t, pc.f * prgb.g + pc.t, pc.f * prgb.b + pc.t);
-        double w = weight * grey(tf);
-        if (w > adc) {
+        double w = weight * rgb_max(tf);
+        if (grey(tf) > adc && w > adc) {
             MediumStack next = *media;
             double n1 = media_ior(media);
             media_cross(&next, o, entering);
