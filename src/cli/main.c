@@ -81,6 +81,26 @@ static void print_stats(const PtOptions *o, const PtStats *s,
             s->parse_seconds, s->prepare_seconds, s->trace_seconds);
 }
 
+/* #debug and #warning text from the scene: to stderr, as POV-Ray prints
+ * its message streams. */
+static void print_message(void *ctx, int kind, const char *text)
+{
+    (void)ctx;
+    (void)kind;
+    fputs(text, stderr);
+}
+
+/* The directory part of a path ("." when it has none); caller frees. */
+static char *dir_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        return strdup(".");
+    if (slash == path)
+        return strdup("/");
+    return strndup(path, (size_t)(slash - path));
+}
+
 /* Parse, render and write; returns the exit status. */
 static int run(CliOptions *o)
 {
@@ -88,7 +108,7 @@ static int run(CliOptions *o)
     PtScene *scene = NULL;
     PtStats stats;
     float *rgba = NULL;
-    char *out = NULL, *in = NULL;
+    char *out = NULL, *in = NULL, *outdir = NULL;
     int rc;
     size_t npx;
 
@@ -97,6 +117,10 @@ static int run(CliOptions *o)
     o->pt.progress = o->pt.verbose;
     if (o->output_to_file && !(out = cli_output_path(o)))
         goto nomem;
+    o->pt.message = print_message;
+    if (out && strcmp(out, "-") != 0 && !(outdir = dir_of(out)))
+        goto nomem;
+    o->pt.output_dir = outdir;
     if (strcmp(o->input, "-") == 0) {
         size_t len;
         char *text = read_stdin(&len);
@@ -136,6 +160,7 @@ static int run(CliOptions *o)
     pt_scene_free(scene);
     pt_free(out);
     pt_free(in);
+    free(outdir);
     return 0;
 nomem:
     fputs("povtrace: error: out of memory\n", stderr);
@@ -145,6 +170,7 @@ fail:
         pt_scene_free(scene);
     pt_free(out);
     pt_free(in);
+    free(outdir);
     return 1;
 }
 
