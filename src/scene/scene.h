@@ -220,6 +220,10 @@ typedef struct Light {
     double fade_distance; /* 0 = no fading */
     double fade_power;    /* default 0 (POV-Ray: no fading unless both set) */
     Vec3 point_at;        /* spot / parallel */
+    /* LIGHT_SPOT cone, half-angles in degrees (POV-Ray defaults 30, 45, 0;
+     * the parser sets them): full intensity inside spot_radius, none
+     * beyond spot_falloff, times cos(angle)^spot_tightness. */
+    double spot_radius, spot_falloff, spot_tightness;
 } Light;
 
 typedef enum CameraKind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC } CameraKind;
