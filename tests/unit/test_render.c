@@ -300,8 +300,37 @@ static void test_threads(void)
     scene_free(s);
 }
 
+/* Spotlight at the camera pointing down +z onto the plane z = 5, radius
+ * 10, falloff 40: the centre pixel (angle 0) gets the full light; the
+ * pixel (10, 5) sees the plane at angle a = atan(0.4545...) = 24.4 deg,
+ * where t = (cos a - cos 40)/(cos 10 - cos 40) and the factor is
+ * 3t^2 - 2t^3 (POV-Ray's curve, fitted); N.L there is cos a.  With
+ * falloff 20 that pixel is outside the cone: ambient only. */
+static void test_spotlight(void)
+{
+    Scene *s = base_scene();
+    Object *pl = plane_new(&s->arena, v3(0, 0, -1), -5);
+    pl->texture = make_texture(s, colour(1, 1, 1, 0, 0), finish_default);
+    scene_add_object(s, pl);
+    Light l = {.kind = LIGHT_SPOT, .pos = v3(0, 0, 0), .colour = rgb(1, 1, 1),
+               .point_at = v3(0, 0, 5), .spot_radius = 10, .spot_falloff = 40};
+    scene_add_light(s, &l);
+    float *b = render(s, 11, 11, 1, 0, 1, NULL);
+    double sx = 10.5 / 11 - 0.5, ca = 1 / sqrt(1 + sx * sx);
+    double t = (ca - cos(40 * M_PI / 180)) / (cos(10 * M_PI / 180) - cos(40 * M_PI / 180));
+    check(close_to(px(b, 11, 5, 5)[0], 0.7), "spotlight: full intensity on the axis");
+    check(close_to(px(b, 11, 10, 5)[0], 0.1 + 0.6 * ca * t * t * (3 - 2 * t)), "spotlight: smooth falloff");
+    free(b);
+    s->lights[0].spot_falloff = 20;
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 10, 5)[0], 0.1), "spotlight: nothing outside the falloff cone");
+    free(b);
+    scene_free(s);
+}
+
 int main(void)
 {
+    test_spotlight();
     test_head_on();
     test_shadows();
     test_transmit_reflect();
