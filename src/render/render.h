@@ -10,10 +10,13 @@
 /* Relative start of every secondary ray (reflected, refracted, shadow):
  * hits closer than RENDER_TMIN_REL * (max |coordinate| of the origin + the
  * length of the parent ray) are taken to be the surface the ray leaves.
- * The hit point carries a rounding error of a few ulps of that scale; this
- * margin admits it at incidence angles down to about 1e-6 rad while staying
- * scale-free (a scene scaled by 10^k behaves the same). */
-#define RENDER_TMIN_REL 1e-9
+ * That sum is the scale of the hit point's rounding error (a few ulps, some
+ * 1e-15 of it); dividing by 1e-11 admits incidence angles down to about
+ * 1e-4 rad, and the margin stays scale-free (a scene scaled by 10^k, or
+ * seen from 1e9 away, renders the same).  1e-9 lost near-contact
+ * reflections with the camera 1e9 away; 1e-11 and 1e-12 both match
+ * POV-Ray on the conformance scenes. */
+#define RENDER_TMIN_REL 1e-11
 
 /* Deepest nesting of interiors tracked for refraction (objects inside
  * objects); deeper nesting is treated as the innermost tracked medium. */
@@ -50,14 +53,19 @@ Ray render_camera_ray(const Camera *cam, double sx, double sy);
  * (0,0); returns its colour (premultiplied) and alpha. */
 Sample render_sample_at(const RenderCtx *ctx, RenderCounters *cnt, double px, double py);
 
-/* Trace a ray: returns the colour seen along it and sets *trans to the
+/* Trace a ray from tmin on: returns the colour seen along it and sets *trans to the
  * fraction of the background that shows through (alpha = 1 - *trans).
  * `level` starts at 1 for camera rays, `weight` at 1; `media` are the
  * interiors the ray travels in; objects with any of skip_flags are
  * invisible to it (OBJ_NO_IMAGE for camera rays, OBJ_NO_REFLECTION for
  * reflected ones). */
-Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int level,
-                 double weight, const MediumStack *media, unsigned skip_flags, double *trans);
+Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                 int level, double weight, const MediumStack *media, unsigned skip_flags,
+                 double *trans);
+
+/* Start (tmin) of a ray leaving point p that was reached by a parent ray of
+ * length tparent: RENDER_TMIN_REL * (max |p_i| + tparent). */
+double render_ray_tmin(Vec3 p, double tparent);
 
 /* Nearest hit with t in (tmin, +inf) among objects without any of
  * skip_flags; false if none. */

@@ -183,19 +183,21 @@ static Rgb reflection_amount(const Finish *fn, Rgb prgb, double cosv, double eta
     return r;
 }
 
-static double ray_tmin(Vec3 p, double tparent)
+/* Start of a ray leaving point p, reached by a parent ray of length
+ * tparent (see RENDER_TMIN_REL). */
+double render_ray_tmin(Vec3 p, double tparent)
 {
     double s = fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))) + fabs(tparent);
     return RENDER_TMIN_REL * s;
 }
 
-Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int level,
-                 double weight, const MediumStack *media, unsigned skip_flags, double *trans)
+Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                 int level, double weight, const MediumStack *media, unsigned skip_flags,
+                 double *trans)
 {
     const Scene *s = ctx->scene;
     cnt->rays++;
     Hit h;
-    double tmin = ray_tmin(r->o, 0.0);
     if (!render_nearest(ctx, cnt, r, tmin, skip_flags, &h)) {
         /* Premultiplied by alpha, as pt_render's buffer is (povtrace.h). */
         *trans = s->background.t;
@@ -209,7 +211,7 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int le
     if (!entering)
         n = v3_neg(n);
     double cosv = -v3_dot(n, r->d);
-    double tnext = ray_tmin(p, h.t);
+    double tnext = render_ray_tmin(p, h.t);
 
     const Texture *tx = o->texture ? o->texture : &texture_default;
     const Finish *fn = tx->finish ? tx->finish : &finish_default;
@@ -239,7 +241,7 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int le
         if (w > adc) {
             Ray rr = {p, v3_norm(v3_madd(r->d, n, 2.0 * cosv))};
             double tr;
-            Rgb rc = render_trace(ctx, cnt, &rr, level + 1, w, media, OBJ_NO_REFLECTION, &tr);
+            Rgb rc = render_trace(ctx, cnt, &rr, tnext, level + 1, w, media, OBJ_NO_REFLECTION, &tr);
             col = rgb_add(col, rgb_mul(ra, rc));
         }
     }
@@ -280,7 +282,7 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, int le
                 w = weight;
             }
             double tt;
-            Rgb tc = render_trace(ctx, cnt, &tr, nlevel, w, &next, skip_flags, &tt);
+            Rgb tc = render_trace(ctx, cnt, &tr, tnext, nlevel, w, &next, skip_flags, &tt);
             col = rgb_add(col, rgb_mul(tf, tc));
             *trans = grey(tf) * tt;
         }
