@@ -21,3 +21,6 @@ tests_cgal_exact_prims_SOURCES = tests/cgal/exact_prims.cpp tests/cgal/exact_roo
 tests_cgal_exact_prims_LDADD = $(PT_LIBS) -lmpfr -lgmp
 endif
 EXTRA_DIST += tests/cgal/exact_quartic.cpp tests/cgal/exact_prims.cpp tests/cgal/exact_roots.h
+# Silhouettes against POV-Ray renders (skips without povray).
+TESTS += tests/unit/prims_pov.sh
+EXTRA_DIST += tests/unit/prims_pov.sh

@@ -628,7 +628,13 @@ struct Fam {
 
 int main(int argc, char **argv)
 {
-    double scale = argc > 1 ? atof(argv[1]) : 1.0; // ray-count multiplier
+#ifdef __SANITIZE_ADDRESS__
+    double scale = 0.05; // the sanitizer pass (test.sh) runs ~30x slower
+#else
+    double scale = 1.0;
+#endif
+    if (argc > 1)
+        scale = atof(argv[1]); // ray-count multiplier
     auto t_start = std::chrono::steady_clock::now();
     Arena arena;
     arena_init(&arena);

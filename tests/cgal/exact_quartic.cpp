@@ -248,8 +248,15 @@ static void g_torus(double c[5]) { torus_ray(c, 0.05, 0.9, false); }
 static void g_torus_graze(double c[5]) { torus_ray(c, 0.05, 0.9, true); }
 static void g_torus_thin(double c[5]) { torus_ray(c, 1e-6, 1e-3, false); }
 
-int main()
+int main(int argc, char **argv)
 {
+#ifdef __SANITIZE_ADDRESS__
+    double scale = 0.05; // the sanitizer pass (test.sh) runs ~30x slower
+#else
+    double scale = 1.0;
+#endif
+    if (argc > 1)
+        scale = atof(argv[1]); // polynomial-count multiplier
     auto t_start = std::chrono::steady_clock::now();
     struct Fam { const char *name; bool ordinary; long n; Gen gen; };
     const Fam fams[] = {
@@ -261,7 +268,8 @@ int main()
     std::vector<Stats> all;
     for (const Fam &f : fams) {
         Stats sc{f.name, "closed", f.ordinary}, ss{f.name, "sturm", f.ordinary};
-        for (long i = 0; i < f.n; i++) {
+        long n = std::max(1L, (long)(f.n * scale));
+        for (long i = 0; i < n; i++) {
             double c[5];
             f.gen(c);
             std::vector<double> want = exact_quartic_roots(c);

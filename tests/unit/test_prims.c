@@ -3,10 +3,16 @@
  * tangent rays, rays along the axis, far and scaled rays, bounds.
  * Expected values are worked out by hand from the geometry in each case's
  * comment (axis-aligned rays, so the crossings are where a coordinate
- * reaches a radius). */
+ * reaches a radius).
+ *
+ * With arguments `--pov K FILE.ppm` it instead compares the silhouette of
+ * scene K of pov_scenes[] with POV-Ray's render of the same object
+ * (tests/unit/prims_pov.sh makes the render): same orthographic camera,
+ * one ray per pixel centre. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "scene/arena.h"
 #include "shapes/shapes.h"
@@ -257,8 +263,157 @@ static void test_disc(void)
     CHECK(b.lo.x == -2 && b.hi.x == 2 && b.lo.y == 1 && b.hi.y == 1 && b.hi.z == 2, "disc bounds");
 }
 
-int main(void)
+/* ---- silhouettes against POV-Ray ------------------------------------------ */
+
+/* Objects in POV-Ray syntax and the same built here; the script reads the
+ * POV-Ray text with --list. */
+static const char *const pov_scenes[] = {
+    "cylinder { <-1,-1,0.5>, <1,1.2,-0.3>, 0.6 }",
+    "cylinder { <-1,-1,0.5>, <1,1.2,-0.3>, 0.6 open }",
+    "cone { <-1.5,-1,0>, 1.0, <1,1,0.5>, 0.2 }",
+    "cone { <0,-1,0>, 0, <0,1.2,0>, 1 }",
+    "torus { 1.2, 0.4 rotate <60,20,0> }",
+    "torus { 1.2, 0.4 sturm rotate <60,20,0> }",
+    "torus { 1.5, 0.01 rotate <80,0,0> }",
+    "disc { <0,0,0>, <0.3,0.5,-1>, 1.5, 0.6 }",
+};
+#define N_POV_SCENES ((int)(sizeof pov_scenes / sizeof pov_scenes[0]))
+
+static Object *pov_object(int k)
 {
+    static Transform rot[3];
+    Object *o = NULL;
+    switch (k) {
+    case 0: return cylinder_new(&arena, v3(-1, -1, 0.5), v3(1, 1.2, -0.3), 0.6, false);
+    case 1: return cylinder_new(&arena, v3(-1, -1, 0.5), v3(1, 1.2, -0.3), 0.6, true);
+    case 2: return cone_new(&arena, v3(-1.5, -1, 0), 1.0, v3(1, 1, 0.5), 0.2, false);
+    case 3: return cone_new(&arena, v3(0, -1, 0), 0, v3(0, 1.2, 0), 1, false);
+    case 4:
+    case 5:
+        o = torus_new(&arena, 1.2, 0.4, k == 5);
+        transform_rotate(&rot[k - 4], v3(60, 20, 0));
+        o->trans = &rot[k - 4];
+        return o;
+    case 6:
+        o = torus_new(&arena, 1.5, 0.01, false);
+        transform_rotate(&rot[2], v3(80, 0, 0));
+        o->trans = &rot[2];
+        return o;
+    default: return disc_new(&arena, v3(0, 0, 0), v3(0.3, 0.5, -1), 1.5, 0.6);
+    }
+}
+
+/* Read a binary PPM's first channel (8 or 16 bit); NULL on error. */
+static unsigned char *read_ppm(const char *path, int *w, int *h)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    int vals[3], nv = 0, c;
+    if (fgetc(f) != 'P' || fgetc(f) != '6') {
+        fclose(f);
+        return NULL;
+    }
+    while (nv < 3 && (c = fgetc(f)) != EOF) {
+        if (c == '#') {
+            while ((c = fgetc(f)) != EOF && c != '\n')
+                ;
+        } else if (c >= '0' && c <= '9') {
+            ungetc(c, f);
+            if (fscanf(f, "%d", &vals[nv]) != 1)
+                break;
+            nv++;
+        }
+    }
+    fgetc(f); /* the one whitespace byte after maxval */
+    if (nv < 3 || vals[0] <= 0 || vals[1] <= 0) {
+        fclose(f);
+        return NULL;
+    }
+    *w = vals[0];
+    *h = vals[1];
+    int bpp = vals[2] > 255 ? 6 : 3;
+    unsigned char *px = malloc((size_t)*w * *h), *row = malloc((size_t)*w * bpp);
+    for (int j = 0; px && row && j < *h; j++) {
+        if (fread(row, bpp, *w, f) != (size_t)*w) {
+            free(px);
+            px = NULL;
+            break;
+        }
+        for (int i = 0; i < *w; i++)
+            px[j * *w + i] = row[i * bpp];
+    }
+    free(row);
+    fclose(f);
+    return px;
+}
+
+/* Compare with POV-Ray's render: camera { orthographic location <0,0,-10>
+ * direction z right 4*x up 4*y }, the object white with ambient 1 on black.
+ * Pass: every pixel that differs lies on povtrace's silhouette (a
+ * neighbour has the other value: a ray within a pixel of tangency, where
+ * POV-Ray's absolute tolerances and ours decide differently), and at most
+ * 1% of the object's pixels differ. */
+static int pov_compare(int k, const char *path)
+{
+    int w, h;
+    unsigned char *pov = read_ppm(path, &w, &h);
+    if (!pov) {
+        printf("cannot read %s\n", path);
+        return 1;
+    }
+    Object *o = pov_object(k);
+    unsigned char *me = malloc((size_t)w * h);
+    if (!o || !me)
+        return 1;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            double x = ((i + 0.5) / w - 0.5) * 4, y = (0.5 - (j + 0.5) / h) * 4;
+            Hit hb[1];
+            me[j * w + i] = hits(o, v3(x, y, -10), v3(0, 0, 1), 0, hb, 1) > 0;
+        }
+    long npov = 0, nme = 0, diff = 0, interior = 0;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            int a = pov[j * w + i] > 128, b = me[j * w + i];
+            npov += a;
+            nme += b;
+            if (a == b)
+                continue;
+            diff++;
+            int edge = 0;
+            for (int dj = -1; dj <= 1; dj++)
+                for (int di = -1; di <= 1; di++) {
+                    int ii = i + di, jj = j + dj;
+                    if (ii >= 0 && jj >= 0 && ii < w && jj < h && me[jj * w + ii] != b)
+                        edge = 1;
+                }
+            interior += !edge;
+        }
+    int ok = interior == 0 && diff * 100 <= npov;
+    printf("%s: POV-Ray %ld px, povtrace %ld px, %ld differ (%ld off the silhouette) %s\n",
+           pov_scenes[k], npov, nme, diff, interior, ok ? "PASS" : "FAIL");
+    free(pov);
+    free(me);
+    return ok ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 2 && !strcmp(argv[1], "--list")) {
+        for (int k = 0; k < N_POV_SCENES; k++)
+            printf("%s\n", pov_scenes[k]);
+        return 0;
+    }
+    if (argc == 4 && !strcmp(argv[1], "--pov")) {
+        int k = atoi(argv[2]);
+        if (k < 0 || k >= N_POV_SCENES)
+            return 2;
+        arena_init(&arena);
+        int r = pov_compare(k, argv[3]);
+        arena_free(&arena);
+        return r;
+    }
     arena_init(&arena);
     test_cylinder();
     test_cone();
