@@ -14,9 +14,8 @@
  *  - quartic, closed form: Ferrari's method — depress the quartic
  *    (x = y - a/4), take the largest root m of the resolvent cubic
  *    m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0, and split into two quadratics
- *    y^2 -+ sqrt(2m) y + (p/2 + m +- q/(2 sqrt(2m))) (see e.g. Abramowitz &
- *    Stegun 3.8.3; Shmakov, "A Universal Method of Solving Quartic
- *    Equations", 2011, for the scaling);
+ *    y^2 -+ sqrt(2m) y + (p/2 + m +- q/(2 sqrt(2m))) (Abramowitz & Stegun,
+ *    Handbook of Mathematical Functions, 3.8.3);
  *  - Sturm: Sturm's theorem (the number of distinct real roots in (a, b] is
  *    V(a) - V(b), V the sign changes of the sequence p, p', -rem, ...),
  *    bisection until each interval isolates one root, then Newton steps
@@ -24,7 +23,8 @@
  *
  * Guards (each where the plain method fails):
  *  - every polynomial is first made monic and rescaled, x = s y with s a
- *    power of two near the Fujiwara root bound, so that the coefficients are
+ *    power of two at or above Fujiwara's root bound max |c_i/c_0|^(1/i)
+ *    (M. Fujiwara, Tohoku Math. J. 10, 1916), so that the coefficients are
  *    O(1) and the scaling is exact: without it a huge coefficient range
  *    (far-away rays, thin tori) overflows a^4 or underflows d;
  *  - every closed-form root is polished by Newton steps on the original
