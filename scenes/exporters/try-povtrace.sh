@@ -1,0 +1,60 @@
+#!/bin/sh
+# try-povtrace.sh — exporter scenes stage: run povtrace on every exporter
+# scene the way reference/exporters/make.sh runs POV-Ray (same folder copy,
+# same arguments from reference/exporters/NAME.switches) and print, per
+# scene, either the first error povtrace gives or how its image compares
+# with the POV-Ray reference (idiff's summary).  A survey for the issue-7
+# work plan, not a test: it always exits 0.
+#
+# Usage: scenes/exporters/try-povtrace.sh BUILD_DIR [NAME ...]
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(dirname "$(dirname "$here")")
+build=${1:?usage: try-povtrace.sh BUILD_DIR [NAME ...]}
+shift
+pt="$build/povtrace"
+refs="$top/reference/exporters"
+if [ $# -eq 0 ]; then
+    for f in "$refs"/*.switches; do
+        set -- "$@" "$(basename "$f" .switches)"
+    done
+fi
+work=$(mktemp -d /tmp/povtrace-exptry.XXXXXX) || exit 1
+trap 'rm -rf "$work"' EXIT
+for name in "$@"; do
+    sw="$refs/$name.switches"
+    dir=$(grep '^dir ' "$sw" | head -n 1 | cut -c5-)
+    args=$(grep '^args ' "$sw" | head -n 1 | cut -c6-)
+    cp -r "$here/$dir" "$work/$name"
+    start=$(date +%s)
+    # shellcheck disable=SC2086
+    if (cd "$work/$name" && timeout 600 "$pt" $args -D \
+            +L/usr/share/povray-3.7/include +FN8 "+O$work/$name.png" \
+            >"$work/$name.log" 2>&1); then
+        secs=$(( $(date +%s) - start ))
+        if [ -f "$refs/$name.png" ]; then
+            cmp=$(idiff -fail 0.1 -failpercent 1 "$refs/$name.png" \
+                "$work/$name.png" 2>&1 | grep -E 'Mean error|Max error|pixels|PASS|FAIL|size' | tr '\n' ' ')
+        else
+            cmp="(no reference)"
+        fi
+        echo "RENDERS $name ${secs}s: $cmp"
+    else
+        echo "ERROR   $name: $(grep -m 1 -i 'error' "$work/$name.log" || head -n 1 "$work/$name.log")"
+        # An exporter .ini povtrace refused: try the scene alone as well.
+        first=${args%% *}
+        case $first in
+        *.ini)
+            pov=$(grep -i '^Input_File_Name' "$work/$name/$first" | head -n 1 | cut -d= -f2 | tr -d '\r')
+            if [ -n "$pov" ] && (cd "$work/$name" && timeout 600 "$pt" "+I$pov" \
+                    +W320 +H240 -D +L/usr/share/povray-3.7/include \
+                    "+O$work/$name-alone.png" >"$work/$name.log" 2>&1); then
+                echo "        (scene alone, +I$pov +W320 +H240: renders)"
+            elif [ -n "$pov" ]; then
+                echo "        (scene alone, +I$pov +W320 +H240: $(grep -m 1 -i 'error' "$work/$name.log" || head -n 1 "$work/$name.log"))"
+            fi
+            ;;
+        esac
+    fi
+done
+exit 0
