@@ -201,7 +201,7 @@ static void camera_media(RenderCtx *c)
     for (int i = 0; i < s->n_objects && c->camera_media.n < RENDER_MAX_MEDIA; i++) {
         const Object *o = s->objects[i];
         if (o->interior && o->interior->ior != 1.0 && object_inside(o, s->camera.location))
-            c->camera_media.obj[c->camera_media.n++] = o;
+            c->camera_media.in[c->camera_media.n++] = o->interior;
     }
 }
 

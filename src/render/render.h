@@ -27,9 +27,9 @@ typedef struct RenderCounters {
     unsigned long long rays, shadow_rays, samples, tests;
 } RenderCounters;
 
-/* The media a ray is travelling in, innermost last. */
+/* The interiors a ray is travelling in, the current one last. */
 typedef struct MediumStack {
-    const Object *obj[RENDER_MAX_MEDIA];
+    const Interior *in[RENDER_MAX_MEDIA];
     int n;
 } MediumStack;
 

@@ -55,33 +55,38 @@ bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, dou
  * <.05,.5,.05> the first at .1575. */
 static double grey(Rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
 
-static double interior_ior(const Object *o)
+static const Interior *object_interior(const Object *o)
 {
-    return o && o->interior ? o->interior->ior : 1.0;
+    return o->interior ? o->interior : &interior_default;
 }
 
 static double media_ior(const MediumStack *m)
 {
-    return m->n ? interior_ior(m->obj[m->n - 1]) : 1.0;
+    return m->n ? m->in[m->n - 1]->ior : 1.0;
 }
 
-/* Media after crossing the surface of o: entering pushes o, leaving
- * removes it wherever it is in the stack. */
-static void media_cross(MediumStack *m, const Object *o, bool entering)
+/* Media after the ray crosses a surface of an object with interior `in`.
+ * As POV-Ray 3.7 decides it, the ray leaves `in` if it is already in the
+ * ray's list and enters it otherwise, whatever the surface's orientation;
+ * the children of a CSG share one interior, so a ray leaving a merge
+ * through another child than it entered by leaves the medium, and the
+ * internal surfaces of a union of glass toggle it (measured: a glass union
+ * of box and cylinder matched POV-Ray only with this rule, 2750 channel
+ * values off with a per-object nesting model, 9 (3 pixels) with this one).  Returns
+ * whether the crossing enters. */
+static bool media_cross(MediumStack *m, const Interior *in)
 {
-    if (entering) {
-        if (m->n < RENDER_MAX_MEDIA)
-            m->obj[m->n++] = o;
-        return;
-    }
     for (int i = m->n - 1; i >= 0; i--) {
-        if (m->obj[i] == o) {
+        if (m->in[i] == in) {
             for (int j = i; j + 1 < m->n; j++)
-                m->obj[j] = m->obj[j + 1];
+                m->in[j] = m->in[j + 1];
             m->n--;
-            return;
+            return false;
         }
     }
+    if (m->n < RENDER_MAX_MEDIA)
+        m->in[m->n++] = in;
+    return true;
 }
 
 /* Local illumination at a point: ambient/diffuse part (scaled later by the
@@ -233,7 +238,7 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double
         double eta = 1.0;
         if (fn->fresnel) {
             MediumStack after = *media;
-            media_cross(&after, o, entering);
+            media_cross(&after, object_interior(o));
             eta = media_ior(media) / media_ior(&after);
         }
         Rgb ra = reflection_amount(fn, prgb, cosv, eta);
@@ -253,7 +258,7 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double
         if (grey(tf) > adc && w > adc) {
             MediumStack next = *media;
             double n1 = media_ior(media);
-            media_cross(&next, o, entering);
+            media_cross(&next, object_interior(o));
             double n2 = media_ior(&next);
             Ray tr = {p, r->d};
             int nlevel = level;
