@@ -76,7 +76,7 @@ for name in "$@"; do
             cp "$work/$name.png" "$here/$name.png"
             echo "new   $name  $size ${secs}s  ($args)"
         fi
-        grep -i -E 'warning:|possible' "$work/$name.log" | sort | uniq -c | head -n 5
+        grep -i -E 'warning:|possible' "$work/$name.log" | sed 's/^File .* line [0-9]*: //' | sort | uniq -c | head -n 5
     else
         echo "FAIL  $name (see below)"
         tail -n 20 "$work/$name.log"
