@@ -328,8 +328,53 @@ static void test_spotlight(void)
     scene_free(s);
 }
 
+/* Media are tracked by interior: two overlapping clear spheres sharing one
+ * Interior (as the children of a CSG do) toggle it at every surface, so on
+ * the axis (normal incidence, no bending) all four crossings change the
+ * ior (1 -> 1.5 -> 1 -> 1.5 -> 1) and each goes one level deeper: with
+ * max_trace_level 3 the ray stops after the second crossing (black), with
+ * 5 it reaches the white wall.  Two spheres with separate but equal
+ * interiors nest instead (1 -> 1.5 -> 1.5 -> 1.5 -> 1): only two crossings
+ * bend and level 3 already reaches the wall. */
+static void test_media(void)
+{
+    Scene *s = base_scene();
+    Finish clear = finish_default;
+    clear.ambient = rgb(0, 0, 0);
+    clear.diffuse = 0;
+    Finish amb = finish_default;
+    amb.ambient = rgb(1, 1, 1);
+    amb.diffuse = 0;
+    Interior *glass = arena_alloc(&s->arena, sizeof *glass), *glass2 = arena_alloc(&s->arena, sizeof *glass2);
+    glass->ior = glass2->ior = 1.5;
+    Texture *tx = make_texture(s, colour(1, 1, 1, 0, 1), clear);
+    Object *a = sphere_new(&s->arena, v3(0, 0, 5), 1), *b2 = sphere_new(&s->arena, v3(0, 0, 6), 1);
+    a->texture = b2->texture = tx;
+    a->interior = b2->interior = glass;
+    Object *wall = plane_new(&s->arena, v3(0, 0, -1), -20);
+    wall->texture = make_texture(s, colour(1, 1, 1, 0, 0), amb);
+    scene_add_object(s, a);
+    scene_add_object(s, b2);
+    scene_add_object(s, wall);
+    s->globals.max_trace_level = 3;
+    float *b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 5, 5)[0], 0.0), "shared interior: four bending crossings, cut at level 3");
+    free(b);
+    s->globals.max_trace_level = 5;
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 5, 5)[0], 1.0), "shared interior: reaches the wall at level 5");
+    free(b);
+    b2->interior = glass2;
+    s->globals.max_trace_level = 3;
+    b = render(s, 11, 11, 1, 0, 1, NULL);
+    check(close_to(px(b, 11, 5, 5)[0], 1.0), "separate interiors nest: wall reached at level 3");
+    free(b);
+    scene_free(s);
+}
+
 int main(void)
 {
+    test_media();
     test_spotlight();
     test_head_on();
     test_shadows();
