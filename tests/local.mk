@@ -6,3 +6,4 @@ include $(srcdir)/tests/cli.mk
 include $(srcdir)/tests/conformance/local.mk
 include $(srcdir)/tests/cgal/local.mk
 include $(srcdir)/tests/prims.mk
+include $(srcdir)/tests/csg.mk

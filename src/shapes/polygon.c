@@ -16,6 +16,11 @@
 /* Relative size of the Newell normal (against the squared extent of the
  * points) below which the points are taken as collinear: no plane. */
 #define POLYGON_COLLINEAR_REL 1e-20
+/* Largest distance of a point from the polygon's plane for the points to
+ * count as coplanar.  Absolute, as POV-Ray 3.7's test is: measured, a unit
+ * square with one corner lifted by 1e-10 renders, by 3e-10 it vanishes
+ * (the same at 100x the size).  A non-coplanar polygon is never hit. */
+#define POLYGON_COPLANAR_EPS 2e-10
 
 static int polygon_intersect(const Object *o, const Ray *r, double tmin, double tmax,
                              HitList *out)
@@ -144,6 +149,13 @@ Object *polygon_new(Arena *a, const Vec3 *pts, int n, PolygonStatus *st, bool *u
     pg->ax = v3_norm(v3_sub(w, v3_scale(nrm, v3_dot(w, nrm))));
     pg->ay = v3_cross(nrm, pg->ax);
     pg->nedges = sub_polygon_edges(pts, n, ia, ib, unclosed);
+    *st = POLYGON_OK;
+    for (int i = 0; i < n; i++) {
+        if (fabs(v3_dot(nrm, v3_sub(pts[i], pg->q0))) > POLYGON_COPLANAR_EPS) {
+            pg->nedges = 0; /* POV-Ray drops it: nothing to hit */
+            *st = POLYGON_NOT_PLANAR;
+        }
+    }
     pg->ex0 = buf;
     pg->ey0 = buf + n;
     pg->ex1 = buf + 2 * n;
@@ -156,6 +168,5 @@ Object *polygon_new(Arena *a, const Vec3 *pts, int n, PolygonStatus *st, bool *u
         pg->ey1[k] = v3_dot(q, pg->ay);
     }
     pg->box = box;
-    *st = POLYGON_OK;
     return &pg->base;
 }

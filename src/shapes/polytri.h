@@ -34,7 +34,8 @@ typedef enum PolygonStatus {
     POLYGON_OK,
     POLYGON_TOO_FEW,    /* fewer than 3 points */
     POLYGON_DEGENERATE, /* all points on one line (no plane) */
-    POLYGON_NOMEM
+    POLYGON_NOMEM,
+    POLYGON_NOT_PLANAR  /* built, but never hit (POV-Ray drops such a polygon) */
 } PolygonStatus;
 
 /* A polygon from POV-Ray's point list pts[0..n-1]: a sub-polygon ends

@@ -1,0 +1,26 @@
+# tests/csg.mk — tests of CSG (csg.c), polygon and triangles (polygon.c,
+# triangle.c): unit tests, the exact-arithmetic check, and the feature
+# scenes compared with POV-Ray 3.7 (run by tests/conformance/check-scene.sh).
+check_PROGRAMS += tests/unit/test_csg tests/unit/test_polytri
+tests_unit_test_csg_SOURCES = tests/unit/test_csg.c
+tests_unit_test_csg_LDADD = $(PT_LIBS)
+tests_unit_test_polytri_SOURCES = tests/unit/test_polytri.c
+tests_unit_test_polytri_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_csg tests/unit/test_polytri
+
+CSG_SCENES = \
+	scenes/prim_cylinder.pov \
+	scenes/prim_cone.pov \
+	scenes/prim_torus.pov \
+	scenes/prim_disc.pov \
+	scenes/prim_polygon.pov \
+	scenes/prim_triangle.pov \
+	scenes/prim_smooth_triangle.pov \
+	scenes/csg_union.pov \
+	scenes/csg_intersection.pov \
+	scenes/csg_difference.pov \
+	scenes/csg_inverse.pov \
+	scenes/csg_clipped_by.pov \
+	scenes/csg_nested.pov
+TESTS += $(CSG_SCENES)
+EXTRA_DIST += $(CSG_SCENES)

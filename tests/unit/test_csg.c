@@ -1,0 +1,204 @@
+/* test_csg.c — unit tests of the CSG stage (src/shapes/csg.c): the hits and
+ * inside tests of union, intersection, difference and merge, inverse,
+ * clip and bound nodes, culling by child boxes, transforms pushed into the
+ * children, and the deep copy.  Every expected value is worked out by hand
+ * in the comment beside it.
+ *
+ * The two spheres used throughout: A at (-0.5,0,0) and B at (0.5,0,0),
+ * radius 1.  The ray from (-5,0,0) along +x meets A at x = -1.5 and 0.5
+ * (t = 3.5, 5.5) and B at x = -0.5 and 1.5 (t = 4.5, 6.5). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "scene/scene.h"
+#include "shapes/csg.h"
+#include "shapes/shapes.h"
+
+static int failures, checks;
+
+static void check(int ok, const char *what)
+{
+    checks++;
+    if (!ok) {
+        failures++;
+        printf("FAIL: %s\n", what);
+    }
+}
+
+static int cmp_hit(const void *a, const void *b)
+{
+    double x = ((const Hit *)a)->t, y = ((const Hit *)b)->t;
+    return x < y ? -1 : x > y;
+}
+
+/* All hits of o along (org, dir) in (tmin, tmax), sorted; count returned. */
+static int hits(const Object *o, Vec3 org, Vec3 dir, double tmin, double tmax, Hit out[16])
+{
+    Hit buf[4]; /* small on purpose: the list must grow on the heap */
+    HitList hl;
+    hitlist_init(&hl, buf, 4);
+    Ray r = {org, dir};
+    object_intersect(o, &r, tmin, tmax, &hl);
+    int n = hl.n < 16 ? hl.n : 16;
+    for (int i = 0; i < n; i++)
+        out[i] = hl.hits[i];
+    hitlist_free(&hl);
+    qsort(out, (size_t)n, sizeof *out, cmp_hit);
+    return n;
+}
+
+static bool near(double a, double b) { return fabs(a - b) < 1e-12; }
+
+/* Hits of o along the x axis from x = -5 equal to ts[0..n-1], each from
+ * the leaf objs[i]? */
+static void expect_x_hits(Object *o, int n, const double *ts, Object *const *objs,
+                          const char *what)
+{
+    object_prepare(o);
+    Hit h[16];
+    int k = hits(o, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
+    char msg[160];
+    snprintf(msg, sizeof msg, "%s: %d hits (got %d)", what, n, k);
+    check(k == n, msg);
+    for (int i = 0; i < k && i < n; i++) {
+        snprintf(msg, sizeof msg, "%s: hit %d at t=%g (got %.15g)", what, i, ts[i], h[i].t);
+        check(near(h[i].t, ts[i]), msg);
+        snprintf(msg, sizeof msg, "%s: hit %d belongs to its leaf", what, i);
+        check(h[i].obj == objs[i], msg);
+    }
+}
+
+static Object *csg2(Arena *a, CsgKind k, Object *x, Object *y)
+{
+    Object *kids[2] = {x, y};
+    return csg_new(a, k, kids, 2);
+}
+
+int main(void)
+{
+    Arena ar;
+    arena_init(&ar);
+    Object *A = sphere_new(&ar, v3(-0.5, 0, 0), 1), *B = sphere_new(&ar, v3(0.5, 0, 0), 1);
+
+    /* union: all four surfaces. */
+    Object *u = csg2(&ar, CSG_UNION, A, B);
+    expect_x_hits(u, 4, (double[]){3.5, 4.5, 5.5, 6.5}, (Object *[]){A, B, A, B}, "union");
+    /* intersection: B's entry (inside A) and A's exit (inside B). */
+    Object *in = csg2(&ar, CSG_INTERSECTION, A, B);
+    expect_x_hits(in, 2, (double[]){4.5, 5.5}, (Object *[]){B, A}, "intersection");
+    /* difference A - B: A's entry, then B's entry (inside A, the cut face). */
+    Object *d = csg2(&ar, CSG_DIFFERENCE, A, B);
+    expect_x_hits(d, 2, (double[]){3.5, 4.5}, (Object *[]){A, B}, "difference");
+    /* merge: only the outer surfaces. */
+    Object *m = csg2(&ar, CSG_MERGE, A, B);
+    expect_x_hits(m, 2, (double[]){3.5, 6.5}, (Object *[]){A, B}, "merge");
+
+    /* Inside tests at x = -1 (A only), 0 (both), 1 (B only), 2 (none). */
+    struct { Object *o; bool want[4]; const char *name; } ins[] = {
+        {u, {true, true, true, false}, "union"},
+        {in, {false, true, false, false}, "intersection"},
+        {d, {true, false, false, false}, "difference"},
+        {m, {true, true, true, false}, "merge"},
+    };
+    for (int i = 0; i < 4; i++) {
+        for (int j = 0; j < 4; j++) {
+            char msg[96];
+            snprintf(msg, sizeof msg, "%s inside at x=%d", ins[i].name, j - 1);
+            check(object_inside(ins[i].o, v3(j - 1, 0, 0)) == ins[i].want[j], msg);
+        }
+    }
+
+    /* inverse on the node flips its inside test only (hits unchanged). */
+    Object *ui = csg2(&ar, CSG_UNION, A, B);
+    ui->flags |= OBJ_INVERSE;
+    check(!object_inside(ui, v3(0, 0, 0)) && object_inside(ui, v3(3, 0, 0)),
+          "inverse union: inside outside both spheres");
+    /* intersection with an inverse child = difference. */
+    Object *Bi = sphere_new(&ar, v3(0.5, 0, 0), 1);
+    Bi->flags |= OBJ_INVERSE;
+    Object *ii = csg2(&ar, CSG_INTERSECTION, A, Bi);
+    expect_x_hits(ii, 2, (double[]){3.5, 4.5}, (Object *[]){A, Bi}, "intersection with inverse");
+
+    /* Difference with a plane: the half-space y < 0 removed from A (the
+     * plane y = 0, normal +y, inside below).  Ray straight down x = -0.5
+     * from y = 5: A's top at y = 1 (t = 4), the cut at y = 0 (t = 5). */
+    Object *pl = plane_new(&ar, v3(0, 1, 0), 0);
+    Object *dp = csg2(&ar, CSG_DIFFERENCE, A, pl);
+    object_prepare(dp);
+    Hit h[16];
+    int k = hits(dp, v3(-0.5, 5, 0), v3(0, -1, 0), 0, 1e30, h);
+    check(k == 2 && near(h[0].t, 4) && near(h[1].t, 5) && h[1].obj == pl,
+          "sphere minus half-space: top of sphere and the cut plane");
+
+    /* clip: A clipped by the box x <= 0 — its far side (t = 5.5 at x = 0.5)
+     * is dropped, the near one kept; the box itself is no surface. */
+    Object *bx = box_new(&ar, v3(-3, -3, -3), v3(0, 3, 3));
+    Object *cl = csg2(&ar, CSG_CLIP, A, bx);
+    expect_x_hits(cl, 1, (double[]){3.5}, (Object *[]){A}, "clipped_by");
+    check(object_inside(cl, v3(-0.8, 0, 0)) && !object_inside(cl, v3(0.3, 0, 0)),
+          "clipped object: inside only where both are");
+
+    /* bound: a ray that misses the bounding box sees nothing, even where
+     * the object is (bound deliberately smaller than A: POV-Ray trusts it). */
+    Object *small = box_new(&ar, v3(-0.6, -0.1, -0.1), v3(-0.4, 0.1, 0.1));
+    Object *bd = csg2(&ar, CSG_BOUND, A, small);
+    object_prepare(bd);
+    k = hits(bd, v3(-5, 0.5, 0), v3(1, 0, 0), 0, 1e30, h);
+    check(k == 0, "bounded_by: ray missing the bound sees nothing");
+    k = hits(bd, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
+    check(k == 2 && near(h[0].t, 3.5) && near(h[1].t, 5.5), "bounded_by: ray through the bound");
+    /* ray starting inside the bound, going away from it: still tested. */
+    k = hits(bd, v3(-0.5, 0, 0), v3(0, 1, 0), 0, 1e30, h);
+    check(k == 1 && near(h[0].t, 1), "bounded_by: ray starting inside the bound");
+
+    /* Transforms are pushed into the children: union translated by +10 x. */
+    Object *ut = csg2(&ar, CSG_UNION, sphere_new(&ar, v3(-0.5, 0, 0), 1),
+                      sphere_new(&ar, v3(0.5, 0, 0), 1));
+    Transform tr;
+    transform_translate(&tr, v3(10, 0, 0));
+    object_transform(&ar, ut, &tr);
+    check(ut->trans == NULL, "a csg node keeps no transform of its own");
+    object_prepare(ut);
+    k = hits(ut, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
+    check(k == 4 && near(h[0].t, 13.5) && near(h[3].t, 16.5), "translated union hits");
+    check(near(ut->wbox.lo.x, 8.5) && near(ut->wbox.hi.x, 11.5), "translated union world box");
+
+    /* Culling: a ray that misses both children's boxes gets no hits. */
+    k = hits(u, v3(-5, 3, 0), v3(1, 0, 0), 0, 1e30, h);
+    check(k == 0, "ray above the union");
+
+    /* Deep copy: transforming the copy leaves the original alone. */
+    Object *cp = object_copy(&ar, u);
+    check(cp && cp != u && ((Csg *)cp)->children != ((Csg *)u)->children &&
+              ((Csg *)cp)->children[0] != A,
+          "object_copy copies the children");
+    transform_translate(&tr, v3(0, 100, 0));
+    object_transform(&ar, cp, &tr);
+    object_prepare(u);
+    k = hits(u, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
+    check(k == 4, "original unaffected by the copy's transform");
+    object_prepare(cp);
+    k = hits(cp, v3(-5, 100, 0), v3(1, 0, 0), 0, 1e30, h);
+    check(k == 4 && near(h[0].t, 3.5) && h[0].obj != A, "copy moved, with its own leaves");
+
+    /* Nested: (A u B) n C, C = sphere at x = 1.5 radius 0.5 (x in [1, 2]):
+     * kept are B's exit at x = 1.5 (t = 6.5, inside C) and C's entry at
+     * x = 1 (t = 6, inside B). */
+    Object *C = sphere_new(&ar, v3(1.5, 0, 0), 0.5);
+    Object *nest = csg2(&ar, CSG_INTERSECTION, csg2(&ar, CSG_UNION, A, B), C);
+    expect_x_hits(nest, 2, (double[]){6, 6.5}, (Object *[]){C, B}, "nested intersection");
+
+    /* An empty intersection's bounds: no ray meets it. */
+    Object *far = sphere_new(&ar, v3(50, 0, 0), 1);
+    Object *empty = csg2(&ar, CSG_INTERSECTION, A, far);
+    object_prepare(empty);
+    check(empty->wbox.lo.x > empty->wbox.hi.x, "disjoint intersection has an empty box");
+    k = hits(empty, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
+    check(k == 0, "disjoint intersection: no hits");
+
+    arena_free(&ar);
+    printf("test_csg: %d checks, %d failures\n", checks, failures);
+    return failures ? 1 : 0;
+}
