@@ -14,6 +14,15 @@ static const char *const keyword_names[] = {
 #undef PT_X
 };
 
+/* One NUL-terminated spelling per single-character token kind. */
+static const char punct_names[128][2] = {
+#define PT_C(c) [c] = {c, 0},
+    PT_C('{') PT_C('}') PT_C('(') PT_C(')') PT_C('[') PT_C(']') PT_C('<') PT_C('>')
+    PT_C(',') PT_C(';') PT_C('=') PT_C('+') PT_C('-') PT_C('*') PT_C('/') PT_C('.')
+    PT_C('?') PT_C(':') PT_C('!') PT_C('&') PT_C('|')
+#undef PT_C
+};
+
 const char *lang_kind_name(int kind)
 {
     static char buf[8];
@@ -33,6 +42,8 @@ const char *lang_kind_name(int kind)
         /* Keyword names are quoted by the caller's format ("'%s'"). */
         return keyword_names[kind - TOK_UNSUPPORTED - 1];
     }
+    if (kind > 0 && kind < 128 && punct_names[kind][0])
+        return punct_names[kind];
     snprintf(buf, sizeof buf, "%c", kind);
     return buf;
 }
@@ -206,10 +217,7 @@ void lang_expect_close(Parser *P, int close, const char *what, const Token *open
     lang_advance(P);
 }
 
-void lang_enter(Parser *P)
+void lang_too_deep(Parser *P)
 {
-    if (++P->depth > LANG_MAX_DEPTH)
-        lang_error(P, "nesting too deep (more than %d levels)", LANG_MAX_DEPTH);
+    lang_error(P, "nesting too deep (more than %d levels)", LANG_MAX_DEPTH);
 }
-
-void lang_leave(Parser *P) { P->depth--; }

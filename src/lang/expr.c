@@ -14,7 +14,7 @@
 #define SRGB_LINEAR_LIMIT 0.04045 /* encoded values below this are linear */
 #define SRGB_LINEAR_SLOPE 12.92
 
-static Num expr_ternary(Parser *P);
+static void ternary(Parser *P, Num *out);
 
 static Num num_float(double f)
 {
@@ -80,15 +80,21 @@ static int binary_level(const Parser *P, int kind)
     }
 }
 
-static Num apply_binary(Parser *P, const Token *op, Num a, Num b)
+/* Contract: *a = a OP b for the operator token op (a's level already
+ * checked by the caller); a logical or comparison operator needs floats
+ * and gives 0 or 1; + - * / promote and work per component; division by
+ * a zero component is an error at op. */
+static void apply_binary(Parser *P, const Token *op, Num *a, Num *b)
 {
     int k = op->kind;
     if (binary_level(P, k) <= 3) {
-        char what[32];
-        snprintf(what, sizeof what, "operator %s", lang_kind_name(k));
-        need_float(P, &a, op, what);
-        need_float(P, &b, op, what);
-        double x = a.v[0], y = b.v[0], r = 0;
+        if (a->dim != 1 || b->dim != 1) {
+            char what[32];
+            snprintf(what, sizeof what, "operator %s", lang_kind_name(k));
+            need_float(P, a, op, what);
+            need_float(P, b, op, what);
+        }
+        double x = a->v[0], y = b->v[0], r = 0;
         switch (k) {
         case '|': r = (x != 0.0 || y != 0.0); break;
         case '&': r = (x != 0.0 && y != 0.0); break;
@@ -100,23 +106,24 @@ static Num apply_binary(Parser *P, const Token *op, Num a, Num b)
         case '>': r = x > y; break;
         default: break;
         }
-        return num_float(r);
+        a->v[0] = r;
+        return;
     }
-    promote(&a, &b);
-    for (int i = 0; i < a.dim; i++) {
+    if (a->dim != b->dim || a->colour != b->colour)
+        promote(a, b);
+    for (int i = 0; i < a->dim; i++) {
         switch (k) {
-        case '+': a.v[i] += b.v[i]; break;
-        case '-': a.v[i] -= b.v[i]; break;
-        case '*': a.v[i] *= b.v[i]; break;
+        case '+': a->v[i] += b->v[i]; break;
+        case '-': a->v[i] -= b->v[i]; break;
+        case '*': a->v[i] *= b->v[i]; break;
         case '/':
-            if (b.v[i] == 0.0)
+            if (b->v[i] == 0.0)
                 lang_error_at(P, op, PT_ERR_PARSE, "division by zero");
-            a.v[i] /= b.v[i];
+            a->v[i] /= b->v[i];
             break;
         default: break;
         }
     }
-    return a;
 }
 
 /* ---- colours ------------------------------------------------------------ */
@@ -340,8 +347,29 @@ static bool is_function(int k)
 
 /* ---- primaries ----------------------------------------------------------------- */
 
+/* Values are passed by pointer through the levels below (a Num is 48
+ * bytes); each level writes its result into *out. */
+
+static void set_float(Num *out, double f)
+{
+    out->dim = 1;
+    out->colour = false;
+    out->v[0] = f;
+}
+
+static void set_vec(Num *out, int dim, double a, double b, double c, double d)
+{
+    out->dim = dim;
+    out->colour = false;
+    out->v[0] = a;
+    out->v[1] = b;
+    out->v[2] = c;
+    out->v[3] = d;
+    out->v[4] = 0.0;
+}
+
 /* '<' EXPR { ',' EXPR } '>'   (2 to 5 float components) */
-static Num vector_literal(Parser *P)
+static void vector_literal(Parser *P, Num *out)
 {
     Token open = P->tok;
     lang_advance(P);
@@ -352,37 +380,49 @@ static Num vector_literal(Parser *P)
         if (n.dim == 5)
             lang_error(P, "a vector has at most 5 components");
         Token at = P->tok;
-        Num c = expr_ternary(P);
-        need_float(P, &c, &at, "a vector component");
+        Num c;
+        ternary(P, &c);
+        if (c.dim != 1)
+            need_float(P, &c, &at, "a vector component");
         n.v[n.dim++] = c.v[0];
     } while (lang_accept(P, ','));
     P->no_gt = save;
     if (n.dim < 2)
         lang_error(P, "a vector needs at least 2 components ('<' at line %d)", open.line);
     lang_expect_close(P, '>', "<", &open);
-    return n;
+    *out = n;
 }
 
-static Num identifier_value(Parser *P)
+static void identifier_value(Parser *P, Num *out)
 {
     Binding *b = sym_lookup(&P->tok);
     if (!b)
         lang_error(P, "undeclared identifier '%s'", P->tok.str);
     const Value *v = &b->val;
-    if (v->kind == VAL_FLOAT || v->kind == VAL_VECTOR || v->kind == VAL_COLOUR) {
+    if (v->kind == VAL_FLOAT) {
+        set_float(out, v->num.v[0]);
         lang_advance(P);
-        return v->num;
+        return;
+    }
+    if (v->kind == VAL_VECTOR || v->kind == VAL_COLOUR) {
+        *out = v->num;
+        lang_advance(P);
+        return;
     }
     if (v->kind == VAL_ARRAY) {
         Token name = P->tok;
         const Value *e = array_rvalue(P, v->p.arr);
-        if (e->kind == VAL_FLOAT || e->kind == VAL_VECTOR || e->kind == VAL_COLOUR)
-            return e->num;
+        if (e->kind == VAL_FLOAT || e->kind == VAL_VECTOR || e->kind == VAL_COLOUR) {
+            *out = e->num;
+            return;
+        }
         lang_error_at(P, &name, PT_ERR_PARSE, "%s expected but found %s element of array '%s'",
                       P->expect ? P->expect : "expression", sym_kind_name(e->kind), name.str);
     }
-    if (v->kind == VAL_FUNCTION)
-        return func_call_expr(P, v->p.fn);
+    if (v->kind == VAL_FUNCTION) {
+        *out = func_call_expr(P, v->p.fn);
+        return;
+    }
     lang_error(P, "%s expected but found %s identifier '%s'", P->expect ? P->expect : "expression",
                sym_kind_name(v->kind), P->tok.str);
 }
@@ -390,66 +430,95 @@ static Num identifier_value(Parser *P)
 /* PRIMARY = NUMBER | '(' EXPR ')' | VECTOR_LITERAL | IDENT | CONSTANT
  *         | FUNCTION '(' ARGS ')' | COLOUR_KEYWORD EXPR | (color|colour) COLOUR
  *         | (red|green|blue|filter|transmit) FLOAT */
-static Num primary(Parser *P)
+static void primary(Parser *P, Num *out)
 {
     if (P->have_pending) {
         P->have_pending = false;
-        return P->pending;
+        *out = P->pending;
+        return;
     }
-    Token t = P->tok;
-    switch (t.kind) {
-    case TOK_NUMBER: lang_advance(P); return num_float(t.num);
+    int kind = P->tok.kind;
+    switch (kind) {
+    case TOK_NUMBER:
+        set_float(out, P->tok.num);
+        lang_advance(P);
+        return;
     case '(': {
+        Token open = P->tok;
+        lang_enter(P);
         lang_advance(P);
         int save = P->no_gt;
         P->no_gt = 0;
-        Num n = expr_ternary(P);
+        ternary(P, out);
         P->no_gt = save;
-        lang_expect_close(P, ')', "(", &t);
-        return n;
+        lang_expect_close(P, ')', "(", &open);
+        lang_leave(P);
+        return;
     }
-    case '<': return vector_literal(P);
-    case TOK_IDENT: return identifier_value(P);
-    case TOK_X: lang_advance(P); return num_vec(3, 1, 0, 0, 0);
-    case TOK_Y: lang_advance(P); return num_vec(3, 0, 1, 0, 0);
-    case TOK_Z: lang_advance(P); return num_vec(3, 0, 0, 1, 0);
-    case TOK_T: lang_advance(P); return num_vec(4, 0, 0, 0, 1);
-    case TOK_U: lang_advance(P); return num_vec(2, 1, 0, 0, 0);
-    case TOK_V: lang_advance(P); return num_vec(2, 0, 1, 0, 0);
-    case TOK_PI: lang_advance(P); return num_float(M_PI);
-    case TOK_TRUE: case TOK_YES: case TOK_ON: lang_advance(P); return num_float(1.0);
-    case TOK_FALSE: case TOK_NO: case TOK_OFF: lang_advance(P); return num_float(0.0);
-    case TOK_VERSION: lang_advance(P); return num_float(P->scene->globals.version);
-    case TOK_CLOCK: lang_advance(P); return num_float(P->opt ? P->opt->clock : 0.0);
-    case TOK_IMAGE_WIDTH: lang_advance(P); return num_float(P->opt ? P->opt->width : 320);
-    case TOK_IMAGE_HEIGHT: lang_advance(P); return num_float(P->opt ? P->opt->height : 240);
+    case '<':
+        lang_enter(P);
+        vector_literal(P, out);
+        lang_leave(P);
+        return;
+    case TOK_IDENT: identifier_value(P, out); return;
+    case TOK_X: lang_advance(P); set_vec(out, 3, 1, 0, 0, 0); return;
+    case TOK_Y: lang_advance(P); set_vec(out, 3, 0, 1, 0, 0); return;
+    case TOK_Z: lang_advance(P); set_vec(out, 3, 0, 0, 1, 0); return;
+    case TOK_T: lang_advance(P); set_vec(out, 4, 0, 0, 0, 1); return;
+    case TOK_U: lang_advance(P); set_vec(out, 2, 1, 0, 0, 0); return;
+    case TOK_V: lang_advance(P); set_vec(out, 2, 0, 1, 0, 0); return;
+    case TOK_PI: lang_advance(P); set_float(out, M_PI); return;
+    case TOK_TRUE: case TOK_YES: case TOK_ON: lang_advance(P); set_float(out, 1.0); return;
+    case TOK_FALSE: case TOK_NO: case TOK_OFF: lang_advance(P); set_float(out, 0.0); return;
+    case TOK_VERSION: lang_advance(P); set_float(out, P->scene->globals.version); return;
+    case TOK_CLOCK: lang_advance(P); set_float(out, P->opt ? P->opt->clock : 0.0); return;
+    case TOK_IMAGE_WIDTH: lang_advance(P); set_float(out, P->opt ? P->opt->width : 320); return;
+    case TOK_IMAGE_HEIGHT:
+        lang_advance(P);
+        set_float(out, P->opt ? P->opt->height : 240);
+        return;
     case TOK_RGB: case TOK_RGBF: case TOK_RGBT: case TOK_RGBFT:
     case TOK_SRGB: case TOK_SRGBF: case TOK_SRGBT: case TOK_SRGBFT:
-        return colour_keyword(P);
+        lang_enter(P);
+        *out = colour_keyword(P);
+        lang_leave(P);
+        return;
     case TOK_COLOR: case TOK_COLOUR:
+        lang_enter(P);
         lang_advance(P);
-        return num_from_colour(expr_colour(P));
+        *out = num_from_colour(expr_colour(P));
+        lang_leave(P);
+        return;
     case TOK_RED: case TOK_GREEN: case TOK_BLUE: case TOK_FILTER: case TOK_TRANSMIT: {
         Colour c = colour(0, 0, 0, 0, 0);
         colour_modifiers(P, &c);
-        return num_from_colour(c);
+        *out = num_from_colour(c);
+        return;
     }
     default: break;
     }
-    if (is_function(t.kind))
-        return call_function(P);
-    if (builtin_is_float(t.kind))
-        return builtin_call(P);
+    if (is_function(kind)) {
+        lang_enter(P);
+        *out = call_function(P);
+        lang_leave(P);
+        return;
+    }
+    if (builtin_is_float(kind)) {
+        lang_enter(P);
+        *out = builtin_call(P);
+        lang_leave(P);
+        return;
+    }
     lang_reject_unsupported(P);
     char b[128];
     lang_error(P, "%s expected but found %s", P->expect ? P->expect : "expression",
-               lang_describe(&t, b, sizeof b));
+               lang_describe(&P->tok, b, sizeof b));
 }
 
 /* POSTFIX = PRIMARY { '.' COMPONENT } */
-static Num postfix(Parser *P)
+static void postfix(Parser *P, Num *n)
 {
-    Num n = primary(P);
+    primary(P, n);
     while (P->tok.kind == '.') {
         lang_advance(P);
         Token c = P->tok;
@@ -463,77 +532,92 @@ static Num postfix(Parser *P)
         case TOK_GRAY: i = 5; break;
         default: lang_error(P, "component name (x, y, z, t, u, v, red, ...) expected after '.'");
         }
-        if (n.dim == 1)
+        if (n->dim == 1)
             lang_error(P, "a float has no component '.%s'", lang_kind_name(c.kind));
         if (i == 5) {
             /* POV-Ray's grey value of a colour: luminance weights .297 .589 .114 */
-            n = num_float(0.297 * n.v[0] + 0.589 * n.v[1] + 0.114 * n.v[2]);
+            set_float(n, 0.297 * n->v[0] + 0.589 * n->v[1] + 0.114 * n->v[2]);
         } else {
-            if (i >= n.dim)
-                lang_error(P, "a %d-component vector has no component '.%s'", n.dim,
+            if (i >= n->dim)
+                lang_error(P, "a %d-component vector has no component '.%s'", n->dim,
                            lang_kind_name(c.kind));
-            n = num_float(n.v[i]);
+            set_float(n, n->v[i]);
         }
         lang_advance(P);
     }
-    return n;
 }
 
 /* UNARY = ( '-' | '+' | '!' ) UNARY | POSTFIX */
-static Num unary(Parser *P)
+static void unary(Parser *P, Num *n)
 {
-    Token t = P->tok;
-    if (t.kind == '-' || t.kind == '+' || t.kind == '!') {
-        lang_enter(P);
-        lang_advance(P);
-        Num n = unary(P);
-        lang_leave(P);
-        if (t.kind == '-')
-            for (int i = 0; i < n.dim; i++)
-                n.v[i] = -n.v[i];
-        else if (t.kind == '!') {
-            need_float(P, &n, &t, "operator !");
-            n.v[0] = n.v[0] == 0.0;
-        }
-        return n;
+    int kind = P->tok.kind;
+    if (kind != '-' && kind != '+' && kind != '!') {
+        postfix(P, n);
+        return;
     }
-    return postfix(P);
+    Token t = P->tok;
+    lang_enter(P);
+    lang_advance(P);
+    unary(P, n);
+    lang_leave(P);
+    if (kind == '-') {
+        for (int i = 0; i < n->dim; i++)
+            n->v[i] = -n->v[i];
+    } else if (kind == '!') {
+        need_float(P, n, &t, "operator !");
+        n->v[0] = n->v[0] == 0.0;
+    }
 }
 
-/* BINARY(k) = UNARY { OP(level >= k) BINARY(level + 1) }  — precedence climbing */
-static Num binary(Parser *P, int min_level)
+/* BINARY(k) = UNARY { OP(level >= k) BINARY(level + 1) }  — precedence
+ * climbing.  The recursion is bounded by the five levels; nesting through
+ * parentheses, vectors and calls is guarded in primary().  Two floats
+ * under + - * / take a fast path. */
+static void binary(Parser *P, int min_level, Num *a)
 {
-    lang_enter(P);
-    Num a = unary(P);
+    unary(P, a);
     for (;;) {
         int level = binary_level(P, P->tok.kind);
         if (level == 0 || level < min_level)
-            break;
+            return;
         Token op = P->tok;
         lang_advance(P);
-        Num b = binary(P, level + 1);
-        a = apply_binary(P, &op, a, b);
+        Num b;
+        binary(P, level + 1, &b);
+        if (a->dim == 1 && b.dim == 1) {
+            switch (op.kind) {
+            case '+': a->v[0] += b.v[0]; continue;
+            case '-': a->v[0] -= b.v[0]; continue;
+            case '*': a->v[0] *= b.v[0]; continue;
+            case '/':
+                if (b.v[0] != 0.0) {
+                    a->v[0] /= b.v[0];
+                    continue;
+                }
+                break;
+            default: break;
+            }
+        }
+        apply_binary(P, &op, a, &b);
     }
-    lang_leave(P);
-    return a;
 }
 
 /* EXPR = BINARY [ '?' EXPR ':' EXPR ] */
-static Num expr_ternary(Parser *P)
+static void ternary(Parser *P, Num *c)
 {
-    lang_enter(P);
     Token at = P->tok;
-    Num c = binary(P, 1);
+    binary(P, 1, c);
     if (P->tok.kind == '?') {
-        need_float(P, &c, &at, "the condition of '?:'");
+        need_float(P, c, &at, "the condition of '?:'");
+        lang_enter(P);
         lang_advance(P);
-        Num a = expr_ternary(P);
+        Num a, b;
+        ternary(P, &a);
         lang_expect(P, ':');
-        Num b = expr_ternary(P);
-        c = c.v[0] != 0.0 ? a : b;
+        ternary(P, &b);
+        *c = c->v[0] != 0.0 ? a : b;
+        lang_leave(P);
     }
-    lang_leave(P);
-    return c;
 }
 
 bool expr_starts(Parser *P)
@@ -560,14 +644,24 @@ bool expr_starts(Parser *P)
     }
 }
 
-Num expr_parse(Parser *P) { return expr_ternary(P); }
+Num expr_parse(Parser *P)
+{
+    Num n;
+    lang_enter(P);
+    ternary(P, &n);
+    lang_leave(P);
+    return n;
+}
 
 double expr_float(Parser *P)
 {
     const char *old = P->expect;
     P->expect = "float";
     Token at = P->tok;
-    Num n = expr_ternary(P);
+    Num n;
+    lang_enter(P);
+    ternary(P, &n);
+    lang_leave(P);
     if (n.dim != 1)
         lang_error_at(P, &at, PT_ERR_PARSE, "float expected but found %s expression", num_what(&n));
     P->expect = old;
@@ -578,7 +672,10 @@ Vec3 expr_vector(Parser *P)
 {
     const char *old = P->expect;
     P->expect = "vector";
-    Num n = expr_ternary(P);
+    Num n;
+    lang_enter(P);
+    ternary(P, &n);
+    lang_leave(P);
     P->expect = old;
     if (n.dim == 1)
         return v3(n.v[0], n.v[0], n.v[0]);

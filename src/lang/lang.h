@@ -162,6 +162,7 @@ enum {
 };
 
 typedef struct Cursor {
+    const Token *toks;   /* P->files[file]->toks (fixed once a file is lexed) */
     int file, pos;
     int nconds_at_entry; /* #if frames open when this file was entered */
     int end;             /* macro body: stop at this token index; -1: file end */
@@ -247,8 +248,13 @@ bool lang_accept(Parser *P, int kind);      /* if so consume it */
 void lang_expect(Parser *P, int kind);      /* consume or "'x' expected" */
 /* Consume `close` or fail with "'}' expected (to close 'what' at line N)". */
 void lang_expect_close(Parser *P, int close, const char *what, const Token *open);
-void lang_enter(Parser *P);                 /* recursion guard */
-void lang_leave(Parser *P);
+_Noreturn void lang_too_deep(Parser *P);   /* "nesting too deep" */
+static inline void lang_enter(Parser *P)    /* recursion guard */
+{
+    if (++P->depth > LANG_MAX_DEPTH)
+        lang_too_deep(P);
+}
+static inline void lang_leave(Parser *P) { P->depth--; }
 
 /* ---- lexer.c ------------------------------------------------------------------ */
 
@@ -324,8 +330,15 @@ const Value *sym_value(Parser *P);
 
 /* ---- symtab.c --------------------------------------------------------------- */
 
-/* Innermost binding of the identifier in token t, NULL if undeclared. */
-Binding *sym_lookup(const Token *t);
+/* Innermost binding of the identifier in token t, NULL if undeclared
+ * (the token carries its interned name: no hashing here). */
+static inline Binding *sym_lookup(const Token *t)
+{
+    if (t->kind != TOK_IDENT || !t->id)
+        return NULL;
+    Binding *b = t->id->binding;
+    return b && b->alias ? b->alias : b;
+}
 /* #declare (global=true) or #local a value. */
 void sym_define(Parser *P, Intern *name, const Value *v, bool global);
 void sym_undef(Intern *name);

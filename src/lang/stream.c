@@ -27,6 +27,7 @@ void lang_stream_push(Parser *P, int f)
     Cursor *c = &P->cur[P->ncur++];
     memset(c, 0, sizeof *c);
     c->file = f;
+    c->toks = P->files[f]->toks;
     c->pos = 0;
     c->end = -1;
     c->nconds_at_entry = P->nconds;
@@ -78,18 +79,29 @@ static Token raw_next(Parser *P)
 
 static void do_directive(Parser *P);
 
-void lang_advance(Parser *P)
+/* lang_advance at the end of a cursor's range (out of line, so the fast
+ * path saves no registers). */
+static __attribute__((noinline)) void advance_slow(Parser *P)
 {
-    bool protect = P->ncur == P->nomac_cur && P->cur[P->ncur - 1].pos == P->nomac_pos;
-    P->prev = P->tok;
-    P->prev_chain = P->tok_chain;
     P->tok = raw_next(P);
     P->tok_chain = P->chain;
-    if (P->tok.kind == '{')
+}
+
+/* The rest of lang_advance for a lookahead that may need work: a brace
+ * (counted), an identifier (a macro name is expanded unless `protect` or
+ * P->no_macro says not), a directive (run unless held). */
+static __attribute__((noinline)) void advance_special(Parser *P, bool protect)
+{
+    int k = P->tok.kind;
+    if (k == '{') {
         P->brace++;
-    else if (P->tok.kind == '}')
+        return;
+    }
+    if (k == '}') {
         P->brace--;
-    if (P->tok.kind == TOK_IDENT) {
+        return;
+    }
+    if (k == TOK_IDENT) {
         if (P->no_macro || protect) {
             P->no_macro = false;
         } else {
@@ -98,13 +110,36 @@ void lang_advance(Parser *P)
                 Token prev = P->prev;
                 macro_invoke(P, b->val.p.mac); /* lookahead: first token of the body */
                 P->prev = prev;
-                return;
             }
         }
+        return;
     }
     while (P->tok.kind == TOK_DIRECTIVE &&
            !(P->hold && P->brace == P->hold_brace && P->ncur <= P->hold_cur))
         do_directive(P);
+}
+
+/* Contract: P->prev takes the old lookahead and P->tok the next token of
+ * the innermost cursor (fast path: a token inside the cursor's range),
+ * then advance_special() handles braces, macro names and directives. */
+void lang_advance(Parser *P)
+{
+    Cursor *c = &P->cur[P->ncur - 1];
+    int pos = c->pos;
+    bool protect = P->ncur == P->nomac_cur && pos == P->nomac_pos;
+    P->prev = P->tok;
+    P->prev_chain = P->tok_chain;
+    P->tok_chain = P->chain;
+    const Token *t = &c->toks[pos];
+    if (pos != c->end && t->kind != TOK_EOF) {
+        c->pos = pos + 1;
+        P->tok = *t;
+    } else {
+        advance_slow(P);
+    }
+    int k = P->tok.kind;
+    if (k == '{' || k == '}' || k == TOK_IDENT || k == TOK_DIRECTIVE)
+        advance_special(P, protect);
 }
 
 void lang_protect_after_parens(Parser *P)

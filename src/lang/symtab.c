@@ -26,14 +26,6 @@ const char *sym_kind_name(ValKind k)
     }
 }
 
-Binding *sym_lookup(const Token *t)
-{
-    if (t->kind != TOK_IDENT || !t->id)
-        return NULL;
-    Binding *b = t->id->binding;
-    return b && b->alias ? b->alias : b;
-}
-
 void sym_define_alias(Parser *P, Intern *name, Binding *target)
 {
     Value none = {.kind = VAL_NONE};
