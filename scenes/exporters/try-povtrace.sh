@@ -19,6 +19,22 @@ if [ $# -eq 0 ]; then
         set -- "$@" "$(basename "$f" .switches)"
     done
 fi
+# compare REF NEW: one line saying how NEW differs from REF (idiff).
+compare() {
+    if [ ! -f "$1" ]; then
+        echo "no reference"
+        return
+    fi
+    out=$(idiff -fail 0.004 -failpercent 0 "$1" "$2" 2>&1)
+    if printf '%s\n' "$out" | grep -q 'Max error'; then
+        printf '%s\n' "$out" | grep -E 'Mean error|Max error|pixels|dimensions' |
+            sed 's/^ *//' | tr '\n' ';' | sed 's/;$//'
+    elif printf '%s\n' "$out" | grep -q 'PASS'; then
+        echo "pixels identical to the reference"
+    else
+        printf '%s\n' "$out" | tail -n 1
+    fi
+}
 work=$(mktemp -d /tmp/povtrace-exptry.XXXXXX) || exit 1
 trap 'rm -rf "$work"' EXIT
 for name in "$@"; do
@@ -32,13 +48,7 @@ for name in "$@"; do
             +L/usr/share/povray-3.7/include +FN8 "+O$work/$name.png" \
             >"$work/$name.log" 2>&1); then
         secs=$(( $(date +%s) - start ))
-        if [ -f "$refs/$name.png" ]; then
-            cmp=$(idiff -fail 0.1 -failpercent 1 "$refs/$name.png" \
-                "$work/$name.png" 2>&1 | grep -E 'Mean error|Max error|pixels|PASS|FAIL|size' | tr '\n' ' ')
-        else
-            cmp="(no reference)"
-        fi
-        echo "RENDERS $name ${secs}s: $cmp"
+        echo "RENDERS $name ${secs}s: $(compare "$refs/$name.png" "$work/$name.png")"
     else
         echo "ERROR   $name: $(grep -m 1 -i 'error' "$work/$name.log" || head -n 1 "$work/$name.log")"
         # An exporter .ini povtrace refused: try the scene alone as well.
@@ -49,7 +59,7 @@ for name in "$@"; do
             if [ -n "$pov" ] && (cd "$work/$name" && timeout 600 "$pt" "+I$pov" \
                     +W320 +H240 -D +L/usr/share/povray-3.7/include \
                     "+O$work/$name-alone.png" >"$work/$name.log" 2>&1); then
-                echo "        (scene alone, +I$pov +W320 +H240: renders)"
+                echo "        (scene alone, +I$pov +W320 +H240, no antialiasing: renders; $(compare "$refs/$name.png" "$work/$name-alone.png"))"
             elif [ -n "$pov" ]; then
                 echo "        (scene alone, +I$pov +W320 +H240: $(grep -m 1 -i 'error' "$work/$name.log" || head -n 1 "$work/$name.log"))"
             fi
