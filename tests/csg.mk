@@ -24,3 +24,13 @@ CSG_SCENES = \
 	scenes/csg_nested.pov
 TESTS += $(CSG_SCENES)
 EXTRA_DIST += $(CSG_SCENES)
+
+# Exact-arithmetic check of triangle, smooth_triangle and polygon (CGAL's
+# GMP rationals), only with CGAL.
+if HAVE_CGAL
+check_PROGRAMS += tests/cgal/exact_polytri
+TESTS += tests/cgal/exact_polytri
+tests_cgal_exact_polytri_SOURCES = tests/cgal/exact_polytri.cpp
+tests_cgal_exact_polytri_LDADD = $(PT_LIBS) -lgmp
+endif
+EXTRA_DIST += tests/cgal/exact_polytri.cpp
