@@ -55,13 +55,33 @@ for name in "$@"; do
         first=${args%% *}
         case $first in
         *.ini)
-            pov=$(grep -i '^Input_File_Name' "$work/$name/$first" | head -n 1 | cut -d= -f2 | tr -d '\r')
-            if [ -n "$pov" ] && (cd "$work/$name" && timeout 600 "$pt" "+I$pov" \
-                    +W320 +H240 -D +L/usr/share/povray-3.7/include \
+            # The .ini's scene, size and antialiasing as switches (the size
+            # truncated to whole pixels as POV-Ray does), then the rest of
+            # the reference's switches.
+            alone=$(python3 - "$work/$name/$first" <<'PY'
+import re, sys
+kv = {}
+for line in open(sys.argv[1]):
+    m = re.match(r'\s*([A-Za-z_]+)\s*=\s*(\S+)', line)
+    if m:
+        kv[m.group(1).lower()] = m.group(2)
+out = ['+I' + kv.get('input_file_name', 'missing.pov')]
+for k, sw in (('width', '+W'), ('height', '+H')):
+    if k in kv:
+        out.append(sw + str(int(float(kv[k]))))
+if kv.get('antialias', 'off').lower() in ('on', 'true', 'yes', '1'):
+    out.append('+A' + kv.get('antialias_threshold', '0.3'))
+print(' '.join(out))
+PY
+)
+            rest=${args#* }
+            # shellcheck disable=SC2086
+            if (cd "$work/$name" && timeout 600 "$pt" $alone $rest -D \
+                    +L/usr/share/povray-3.7/include +FN8 \
                     "+O$work/$name-alone.png" >"$work/$name.log" 2>&1); then
-                echo "        (scene alone, +I$pov +W320 +H240, no antialiasing: renders; $(compare "$refs/$name.png" "$work/$name-alone.png"))"
-            elif [ -n "$pov" ]; then
-                echo "        (scene alone, +I$pov +W320 +H240: $(grep -m 1 -i 'error' "$work/$name.log" || head -n 1 "$work/$name.log"))"
+                echo "        (as switches, $alone $rest: renders; $(compare "$refs/$name.png" "$work/$name-alone.png"))"
+            else
+                echo "        (as switches, $alone $rest: $(grep -m 1 -i 'error' "$work/$name.log" || head -n 1 "$work/$name.log"))"
             fi
             ;;
         esac
