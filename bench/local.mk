@@ -26,3 +26,14 @@ bench-solvers: $(BENCH_SOLVERS_DEPS)
 	@sh $(srcdir)/bench/solvers.sh $(abs_builddir)
 bench: bench-solvers
 .PHONY: bench-solvers
+
+# Parse speed and memory against POV-Ray (bench/parse.sh writes
+# bench/out/parse.txt): 100k and 1M rand-placed spheres, a macro-heavy
+# scene, math.inc/transforms.inc macros.
+EXTRA_DIST += bench/parse.sh bench/scenes/parse_spheres.pov bench/scenes/parse_spheres_1m.pov \
+	bench/scenes/parse_macros.pov bench/scenes/parse_incs.pov
+bench-parse: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
+	@echo "== parse =="
+	@sh $(srcdir)/bench/parse.sh $(abs_builddir)
+bench: bench-parse
+.PHONY: bench-parse

@@ -2,12 +2,16 @@
  * and the median peak resident set size of the child (from wait4's rusage),
  * so start-up cost is measured without a timing wrapper's own overhead.
  *
- *   runcmd N cmd [args...]   ->  "median_ms=<f> min_ms=<f> median_rss_kb=<n>"
- * The command's stdout/stderr go to /dev/null; a failing run is an error. */
+ *   runcmd [-o FILE] N cmd [args...]
+ *       ->  "median_ms=<f> min_ms=<f> median_rss_kb=<n>"
+ * The command's stdout/stderr go to /dev/null, or with -o are appended to
+ * FILE (so a caller can read what the program reported, e.g. its parse
+ * time); a failing run is an error. */
 #define _GNU_SOURCE
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -21,8 +25,14 @@ static int cmp_d(const void *a, const void *b)
 
 int main(int argc, char **argv)
 {
+    const char *out = "/dev/null";
+    if (argc > 2 && strcmp(argv[1], "-o") == 0) {
+        out = argv[2];
+        argc -= 2;
+        argv += 2;
+    }
     if (argc < 3) {
-        fprintf(stderr, "usage: runcmd N cmd [args...]\n");
+        fprintf(stderr, "usage: runcmd [-o FILE] N cmd [args...]\n");
         return 2;
     }
     int n = atoi(argv[1]);
@@ -38,7 +48,9 @@ int main(int argc, char **argv)
         if (pid < 0)
             return 2;
         if (pid == 0) {
-            int fd = open("/dev/null", O_WRONLY);
+            int fd = open(out, O_WRONLY | O_CREAT | O_APPEND, 0644);
+            if (fd < 0)
+                _exit(126);
             dup2(fd, 1);
             dup2(fd, 2);
             execvp(argv[2], argv + 2);

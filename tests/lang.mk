@@ -12,3 +12,8 @@ EXTRA_DIST += tests/lang/compare.sh tests/lang/directives.pov tests/lang/values.
 	tests/lang/rand.pov tests/lang/includes.pov
 EXTRA_DIST += tests/errors/run.sh tests/errors/sanity.sh tests/errors/sanity.pov.in \
 	tests/errors/camera.sh tests/errors/camera_check.py
+# The user-function compiler and evaluator (hand-derived values).
+check_PROGRAMS += tests/unit/test_func
+tests_unit_test_func_SOURCES = tests/unit/test_func.c
+tests_unit_test_func_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_func

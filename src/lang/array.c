@@ -139,3 +139,22 @@ const Value *sym_value(Parser *P)
     lang_advance(P);
     return &b->val;
 }
+
+/* Contract: the lookahead is an identifier naming an object or an array
+ * of objects subscripted to one element (`object { A[i] ... }`); it is
+ * consumed and a copy of the object returned (as for a plain object
+ * identifier).  Anything else is an error at the identifier. */
+Object *array_object_ref(Parser *P)
+{
+    Token name = P->tok;
+    const Value *v = sym_value(P);
+    if (v->kind != VAL_OBJECT)
+        lang_error_at(P, &name, PT_ERR_PARSE, "object expected but found %s %s '%s'",
+                      sym_kind_name(v->kind),
+                      sym_lookup(&name) && sym_lookup(&name)->val.kind == VAL_ARRAY &&
+                              v->kind != VAL_ARRAY
+                          ? "element of array"
+                          : "identifier",
+                      name.str);
+    return obj_copy(P, v->p.obj, &name);
+}

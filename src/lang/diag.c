@@ -163,11 +163,39 @@ _Noreturn void lang_nomem(Parser *P)
     lang_error_at(P, P->nfiles ? &P->tok : NULL, PT_ERR_NOMEM, "out of memory");
 }
 
+/* The parser's scene records (textures, pigments, transforms...) are
+ * carved from chunks of the scene arena at 8-byte alignment (enough for
+ * doubles and pointers), where the arena itself rounds every allocation
+ * to 16: a solid pigment then takes 72 bytes rather than 80 and a texture
+ * 24 rather than 32.  Chunks grow geometrically; big requests go to the
+ * arena directly. */
+#define LANG_CHUNK_MIN (16 * 1024)
+#define LANG_CHUNK_MAX (512 * 1024)
+#define LANG_CHUNK_ALIGN 8
+
 void *lang_alloc(Parser *P, size_t n)
 {
-    void *p = arena_alloc(&P->scene->arena, n);
-    if (!p)
-        lang_nomem(P);
+    n = (n + LANG_CHUNK_ALIGN - 1) & ~(size_t)(LANG_CHUNK_ALIGN - 1);
+    if (n > P->chunk_left) {
+        if (n > LANG_CHUNK_MIN / 4) {
+            void *big = arena_alloc(&P->scene->arena, n);
+            if (!big)
+                lang_nomem(P);
+            return big;
+        }
+        size_t want = P->chunk_size ? 2 * P->chunk_size : LANG_CHUNK_MIN;
+        if (want > LANG_CHUNK_MAX)
+            want = LANG_CHUNK_MAX;
+        unsigned char *c = arena_alloc(&P->scene->arena, want); /* zeroed */
+        if (!c)
+            lang_nomem(P);
+        P->chunk = c;
+        P->chunk_left = want;
+        P->chunk_size = want;
+    }
+    void *p = P->chunk;
+    P->chunk += n;
+    P->chunk_left -= n;
     return p;
 }
 

@@ -132,6 +132,7 @@ typedef struct MacroNote {
     const Macro *mac;
     struct MacroNote *up;
     int depth;
+    struct MacroNote *next; /* retired or free list (macro.c) */
 } MacroNote;
 
 /* An array: n elements of dims[0] x dims[1] ... (row major). */
@@ -216,6 +217,12 @@ typedef struct Parser {
     int macro_depth;           /* macro cursors on the stack */
     MacroNote *chain;          /* macro calls in progress, innermost first */
     MacroNote *tok_chain, *prev_chain; /* ... when P->tok / P->prev were read */
+    MacroNote *note_retired;   /* notes of finished calls, maybe still referenced */
+    MacroNote *note_free;      /* notes no chain reaches: reused by the next call */
+    int nretired, retire_at;   /* retired count; sweep when it reaches retire_at */
+    Binding *bind_free;        /* bindings of closed scopes, reused by sym_define */
+    unsigned char *chunk;      /* lang_alloc: the rest of the current chunk ... */
+    size_t chunk_left, chunk_size; /* ... its free bytes, its size */
     struct LangFile *fh;       /* #fopen handles (dirio.c) */
     const Texture *def_texture; /* #default, NULL: the built-in one */
     bool have_pending;         /* expr: the next primary is `pending` ... */
@@ -233,7 +240,8 @@ _Noreturn void lang_error(Parser *P, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 /* Report that allocation failed (code PT_ERR_NOMEM). */
 _Noreturn void lang_nomem(Parser *P);
-/* Checked allocations in the scene arena and in the parse arena. */
+/* Checked, zeroed allocations in the scene arena (lang_alloc: 8-byte
+ * aligned, carved from chunks) and in the parse arena. */
 void *lang_alloc(Parser *P, size_t n);
 void *lang_tmp_alloc(Parser *P, size_t n);
 /* Error out if a POV-Ray word povtrace does not implement is next. */
@@ -301,6 +309,9 @@ void macro_define(Parser *P, const Token *d);
 /* Expand a call of m; the lookahead is the name; on return it is the
  * first token of the body. */
 void macro_invoke(Parser *P, const Macro *m);
+/* The call of `note` has ended (P->chain has moved up past it): recycle
+ * it once no chain in P reaches it. */
+void macro_note_retire(Parser *P, MacroNote *note);
 /* #debug #warning #error #fopen #fclose #read #write (lookahead after d). */
 void dirio_directive(Parser *P, const Token *d);
 void dirio_close_all(Parser *P);
@@ -324,6 +335,9 @@ Value *array_lvalue(Parser *P, Array *a);
 /* The lookahead is an array identifier: its subscripted element (set). */
 const Value *array_rvalue(Parser *P, Array *a);
 void array_store(Parser *P, Array *a, Value *slot, const Value *v, const Token *at);
+/* The lookahead names an object or subscripts an array element holding
+ * one: consume it and return a copy (for objects.c: object { A[i] }). */
+Object *array_object_ref(Parser *P);
 /* The value of the identifier in the lookahead (an array element when
  * subscripted), consumed; undeclared is an error. */
 const Value *sym_value(Parser *P);

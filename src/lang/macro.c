@@ -73,6 +73,50 @@ void macro_define(Parser *P, const Token *d)
     lang_advance(P);
 }
 
+/* Parameters whose arguments are held on the stack during a call (more
+ * go to the parse arena). */
+#define MACRO_STACK_ARGS 8
+/* Retired notes kept before looking for ones no chain reaches. */
+#define MACRO_RETIRE_BATCH 16
+
+/* Does the chain from n upwards pass through `note`? */
+static bool chain_reaches(const MacroNote *n, const MacroNote *note)
+{
+    for (; n && n->depth >= note->depth; n = n->up)
+        if (n == note)
+            return true;
+    return false;
+}
+
+/* Contract: a retired note is moved to the free list only when none of
+ * P->chain, P->tok_chain and P->prev_chain (the only holders of notes,
+ * read by diag.c) reaches it; a sweep runs when the retired list has
+ * grown by a batch beyond twice what the last sweep kept. */
+void macro_note_retire(Parser *P, MacroNote *note)
+{
+    note->next = P->note_retired;
+    P->note_retired = note;
+    if (++P->nretired < P->retire_at)
+        return;
+    MacroNote *keep = NULL;
+    int nkeep = 0;
+    for (MacroNote *r = P->note_retired, *next; r; r = next) {
+        next = r->next;
+        if (chain_reaches(P->chain, r) || chain_reaches(P->tok_chain, r) ||
+            chain_reaches(P->prev_chain, r)) {
+            r->next = keep;
+            keep = r;
+            nkeep++;
+        } else {
+            r->next = P->note_free;
+            P->note_free = r;
+        }
+    }
+    P->note_retired = keep;
+    P->nretired = nkeep;
+    P->retire_at = 2 * nkeep + MACRO_RETIRE_BATCH; /* sweeps stay linear overall */
+}
+
 /* Is the raw token after the lookahead a ',' or ')' (the lookahead then
  * being a whole argument)? */
 static bool arg_ends_after_lookahead(Parser *P)
@@ -100,8 +144,17 @@ void macro_invoke(Parser *P, const Macro *m)
     Token open = P->tok;
     lang_advance(P);
     int n = m->nparams;
-    Value *args = n ? lang_tmp_alloc(P, (size_t)n * sizeof *args) : NULL;
-    Binding **refs = n ? lang_tmp_alloc(P, (size_t)n * sizeof *refs) : NULL;
+    /* Arguments of the usual few parameters live on the C stack. */
+    Value args_buf[MACRO_STACK_ARGS];
+    Binding *refs_buf[MACRO_STACK_ARGS];
+    Value *args = args_buf;
+    Binding **refs = refs_buf;
+    if (n > MACRO_STACK_ARGS) {
+        args = lang_tmp_alloc(P, (size_t)n * sizeof *args);
+        refs = lang_tmp_alloc(P, (size_t)n * sizeof *refs);
+    }
+    memset(args, 0, (size_t)n * sizeof *args);
+    memset(refs, 0, (size_t)n * sizeof *refs);
     int got = 0;
     int save_gt = P->no_gt;
     P->no_gt = 0;
@@ -148,7 +201,12 @@ void macro_invoke(Parser *P, const Macro *m)
     c->mac = m;
     c->call = call;
     P->macro_depth++;
-    MacroNote *note = lang_tmp_alloc(P, sizeof *note);
+    MacroNote *note = P->note_free;
+    if (note)
+        P->note_free = note->next;
+    else
+        note = lang_tmp_alloc(P, sizeof *note);
+    note->next = NULL;
     note->call = call;
     note->mac = m;
     note->up = P->chain;

@@ -46,7 +46,9 @@ static void pop_cursor(Parser *P)
     }
     if (c->mac) {
         P->macro_depth--;
-        P->chain = P->chain->up;
+        MacroNote *done = P->chain;
+        P->chain = done->up;
+        macro_note_retire(P, done);
     }
     P->ncur--;
     sym_pop_scope(P);

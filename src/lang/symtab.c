@@ -2,7 +2,8 @@
  * stack of bindings, innermost first; #declare writes the global binding,
  * #local the binding of the current scope (one scope per include file),
  * and leaving a file drops the bindings of its scope.  Bindings live in
- * the parse arena. */
+ * the parse arena; those of closed scopes are reused (a free list), so a
+ * million macro calls do not grow it. */
 #include "lang/lang.h"
 
 const char *sym_kind_name(ValKind k)
@@ -52,12 +53,17 @@ void sym_define(Parser *P, Intern *name, const Value *v, bool global)
         (*link)->val = *v;
         return;
     }
-    Binding *b = lang_tmp_alloc(P, sizeof *b);
+    Binding *b = P->bind_free;
+    if (b)
+        P->bind_free = b->next_local;
+    else
+        b = lang_tmp_alloc(P, sizeof *b);
     b->val = *v;
     b->alias = NULL;
     b->depth = depth;
     b->name = name;
     b->below = *link;
+    b->next_local = NULL;
     *link = b;
     if (depth > 0) {
         b->next_local = P->locals;
@@ -83,5 +89,9 @@ void sym_pop_scope(Parser *P)
             }
         }
         P->locals = b->next_local;
+        /* Nothing refers to a closed scope's binding any more (aliases
+         * point outwards only): keep it for the next definition. */
+        b->next_local = P->bind_free;
+        P->bind_free = b;
     }
 }
