@@ -1,5 +1,6 @@
 # bench: benchmarks against POV-Ray (make bench); never part of make check.
-noinst_PROGRAMS = bench/runcmd
+# Bench programs are built only when a bench target asks for them.
+EXTRA_PROGRAMS = bench/runcmd
 bench_runcmd_SOURCES = bench/runcmd.c
 EXTRA_DIST += bench/startup.sh bench/scenes/one-sphere.pov
 
@@ -10,12 +11,12 @@ bench: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
 
 # Quartic solver chart: speed vs accuracy of the closed-form and Sturm
 # quartics (bench/solvers.sh writes bench/out/solvers.{txt,png}).
-noinst_PROGRAMS += bench/solvers
+EXTRA_PROGRAMS += bench/solvers
 bench_solvers_SOURCES = bench/solvers.c
 bench_solvers_LDADD = $(PT_LIBS)
 BENCH_SOLVERS_DEPS = bench/solvers$(EXEEXT)
 if HAVE_CGAL
-noinst_PROGRAMS += bench/solvers_exact
+EXTRA_PROGRAMS += bench/solvers_exact
 bench_solvers_exact_SOURCES = bench/solvers_exact.cpp
 bench_solvers_exact_LDADD = -lmpfr -lgmp
 BENCH_SOLVERS_DEPS += bench/solvers_exact$(EXEEXT)
