@@ -213,36 +213,20 @@ void lang_reject_unsupported(Parser *P)
         lang_error(P, "'%s' is not supported yet", P->tok.str);
 }
 
-bool lang_test(Parser *P, int kind) { return P->tok.kind == kind; }
-
-bool lang_accept(Parser *P, int kind)
+void lang_expect_failed(Parser *P, int kind)
 {
-    if (P->tok.kind != kind)
-        return false;
-    lang_advance(P);
-    return true;
+    char a[64], b[128];
+    lang_reject_unsupported(P);
+    lang_error(P, "%s expected but found %s", quoted_kind(kind, a, sizeof a),
+               lang_describe(&P->tok, b, sizeof b));
 }
 
-void lang_expect(Parser *P, int kind)
+void lang_expect_close_failed(Parser *P, int close, const char *what, const Token *open)
 {
-    if (P->tok.kind != kind) {
-        char a[64], b[128];
-        lang_reject_unsupported(P);
-        lang_error(P, "%s expected but found %s", quoted_kind(kind, a, sizeof a),
-                   lang_describe(&P->tok, b, sizeof b));
-    }
-    lang_advance(P);
-}
-
-void lang_expect_close(Parser *P, int close, const char *what, const Token *open)
-{
-    if (P->tok.kind != close) {
-        char a[64];
-        lang_reject_unsupported(P);
-        lang_error(P, "%s expected (to close '%s' at line %d)", quoted_kind(close, a, sizeof a),
-                   what, open->line);
-    }
-    lang_advance(P);
+    char a[64];
+    lang_reject_unsupported(P);
+    lang_error(P, "%s expected (to close '%s' at line %d)", quoted_kind(close, a, sizeof a), what,
+               open->line);
 }
 
 void lang_too_deep(Parser *P)

@@ -251,11 +251,34 @@ const char *lang_kind_name(int kind);
 /* Describe token t for messages: "'sphere'", "identifier 'Foo'", "number 3"... */
 const char *lang_describe(const Token *t, char *buf, size_t n);
 
-bool lang_test(Parser *P, int kind);        /* lookahead is kind? */
-bool lang_accept(Parser *P, int kind);      /* if so consume it */
-void lang_expect(Parser *P, int kind);      /* consume or "'x' expected" */
+_Noreturn void lang_expect_failed(Parser *P, int kind);
+_Noreturn void lang_expect_close_failed(Parser *P, int close, const char *what,
+                                        const Token *open);
+void lang_advance(Parser *P);
+/* Lookahead is kind? */
+static inline bool lang_test(Parser *P, int kind) { return P->tok.kind == kind; }
+/* If the lookahead is kind, consume it. */
+static inline bool lang_accept(Parser *P, int kind)
+{
+    if (P->tok.kind != kind)
+        return false;
+    lang_advance(P);
+    return true;
+}
+/* Consume kind or fail with "'x' expected but found ...". */
+static inline void lang_expect(Parser *P, int kind)
+{
+    if (P->tok.kind != kind)
+        lang_expect_failed(P, kind);
+    lang_advance(P);
+}
 /* Consume `close` or fail with "'}' expected (to close 'what' at line N)". */
-void lang_expect_close(Parser *P, int close, const char *what, const Token *open);
+static inline void lang_expect_close(Parser *P, int close, const char *what, const Token *open)
+{
+    if (P->tok.kind != close)
+        lang_expect_close_failed(P, close, what, open);
+    lang_advance(P);
+}
 _Noreturn void lang_too_deep(Parser *P);   /* "nesting too deep" */
 static inline void lang_enter(Parser *P)    /* recursion guard */
 {
