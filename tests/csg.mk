@@ -21,6 +21,7 @@ CSG_SCENES = \
 	scenes/csg_difference.pov \
 	scenes/csg_inverse.pov \
 	scenes/csg_clipped_by.pov \
+	scenes/csg_merge.pov \
 	scenes/csg_nested.pov
 TESTS += $(CSG_SCENES)
 EXTRA_DIST += $(CSG_SCENES)
@@ -34,3 +35,7 @@ tests_cgal_exact_polytri_SOURCES = tests/cgal/exact_polytri.cpp
 tests_cgal_exact_polytri_LDADD = $(PT_LIBS) -lgmp
 endif
 EXTRA_DIST += tests/cgal/exact_polytri.cpp
+
+# Stability scenes (scenes/stability/), against POV-Ray or a ground truth.
+TESTS += tests/csg_stability.sh
+EXTRA_DIST += tests/csg_stability.sh scenes/stability reference/stability

@@ -83,12 +83,44 @@ static bool ray_meets_box(const BBox *b, const Ray *r, double tmin, double tmax)
     return true;
 }
 
-/* Is world point p inside child c?  (object_inside applies c's transform
- * and its inverse flag.) */
-static bool in_child(const Object *c, Vec3 p) { return object_inside(c, p); }
+/* Relative size of the nudge that decides coincident surfaces: a hit
+ * point carries the rounding of o + t d (a few ulps of |o| + t|d|), so the
+ * inside test of another child whose surface passes through the same
+ * point is noise.  The point also counts as inside child c when it is
+ * inside after moving it by +-delta along its own surface normal, delta =
+ * CSG_COINCIDENT_REL (|p| + t|d|) (about 450 ulps): a boundary point is
+ * inside, as in exact arithmetic with closed solids (and as POV-Ray's
+ * flush-cut box differences render).  Surfaces 1e-12 apart at unit scale
+ * are still resolved (POV-Ray resolves them too, measured). */
+#define CSG_COINCIDENT_REL 1e-13
 
-/* Keep-rule for a hit of child `i` at world point p. */
-static bool csg_keep(const Csg *c, int i, Vec3 p)
+/* One hit being tested, with what the tolerant test needs. */
+typedef struct Probe {
+    Vec3 p;
+    const Hit *h;
+    double scale; /* |p| + t|d| */
+    bool have_n;
+    Vec3 n;
+} Probe;
+
+static double inf_norm(Vec3 v) { return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z))); }
+
+/* Is the probe point inside child c (boundary included, see above)? */
+static bool in_child(const Object *c, Probe *q)
+{
+    if (object_inside(c, q->p))
+        return true;
+    if (!q->have_n) {
+        q->n = object_normal(q->h, q->p);
+        q->have_n = true;
+    }
+    double delta = CSG_COINCIDENT_REL * q->scale;
+    return object_inside(c, v3_madd(q->p, q->n, delta)) ||
+           object_inside(c, v3_madd(q->p, q->n, -delta));
+}
+
+/* Keep-rule for a hit of child `i` (see the top of the file). */
+static bool csg_keep(const Csg *c, int i, Probe *q)
 {
     switch (c->kind) {
     case CSG_UNION:
@@ -96,24 +128,24 @@ static bool csg_keep(const Csg *c, int i, Vec3 p)
         return true;
     case CSG_INTERSECTION:
         for (int j = 0; j < c->n; j++)
-            if (j != i && !in_child(c->children[j], p))
+            if (j != i && !in_child(c->children[j], q))
                 return false;
         return true;
     case CSG_DIFFERENCE:
-        if (i != 0 && !in_child(c->children[0], p))
+        if (i != 0 && !in_child(c->children[0], q))
             return false;
         for (int j = 1; j < c->n; j++)
-            if (j != i && in_child(c->children[j], p))
+            if (j != i && in_child(c->children[j], q))
                 return false;
         return true;
     case CSG_MERGE:
         for (int j = 0; j < c->n; j++)
-            if (j != i && in_child(c->children[j], p))
+            if (j != i && in_child(c->children[j], q))
                 return false;
         return true;
     case CSG_CLIP:
         for (int j = 1; j < c->n; j++)
-            if (!in_child(c->children[j], p))
+            if (!in_child(c->children[j], q))
                 return false;
         return true;
     }
@@ -128,7 +160,7 @@ static bool ray_in_bounds(const Csg *c, const Ray *r, double tmin, double tmax)
     HitList hl;
     for (int j = 1; j < c->n; j++) {
         const Object *b = c->children[j];
-        if (in_child(b, r->o))
+        if (object_inside(b, r->o))
             continue;
         if (!ray_meets_box(&b->wbox, r, tmin, tmax))
             return false;
@@ -161,7 +193,9 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
         int w = start;
         for (int k = start; k < out->n; k++) {
             Hit h = out->hits[k];
-            if (csg_keep(c, i, v3_madd(r->o, r->d, h.t)))
+            Probe q = {.p = v3_madd(r->o, r->d, h.t), .h = &h};
+            q.scale = inf_norm(q.p) + fabs(h.t) * inf_norm(r->d);
+            if (csg_keep(c, i, &q))
                 out->hits[w++] = h;
         }
         out->n = w;
@@ -176,24 +210,24 @@ static bool csg_inside(const Object *o, Vec3 p)
     case CSG_UNION:
     case CSG_MERGE:
         for (int j = 0; j < c->n; j++)
-            if (in_child(c->children[j], p))
+            if (object_inside(c->children[j], p))
                 return true;
         return false;
     case CSG_INTERSECTION:
     case CSG_CLIP:
         for (int j = 0; j < c->n; j++)
-            if (!in_child(c->children[j], p))
+            if (!object_inside(c->children[j], p))
                 return false;
         return c->n > 0;
     case CSG_DIFFERENCE:
-        if (c->n == 0 || !in_child(c->children[0], p))
+        if (c->n == 0 || !object_inside(c->children[0], p))
             return false;
         for (int j = 1; j < c->n; j++)
-            if (in_child(c->children[j], p))
+            if (object_inside(c->children[j], p))
                 return false;
         return true;
     case CSG_BOUND:
-        return c->n > 0 && in_child(c->children[0], p);
+        return c->n > 0 && object_inside(c->children[0], p);
     }
     return false;
 }
