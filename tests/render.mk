@@ -3,3 +3,8 @@ check_PROGRAMS += tests/unit/test_render
 tests_unit_test_render_SOURCES = tests/unit/test_render.c
 tests_unit_test_render_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_render
+
+check_PROGRAMS += tests/unit/test_bvh
+tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
+tests_unit_test_bvh_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_bvh

@@ -6,6 +6,7 @@
 
 #include <pthread.h>
 #include <stdatomic.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -40,8 +41,12 @@ typedef struct Pass {
     int bw;                    /* method 1: blocks per block row */
 } Pass;
 
+/* One per thread.  Aligned to a cache line (64 bytes on x86-64 and most
+ * ARM cores) so that two threads' counters, incremented on every ray,
+ * never share a line (false sharing). */
+#define RENDER_CACHE_LINE 64
 typedef struct Worker {
-    Pass *pass;
+    _Alignas(RENDER_CACHE_LINE) Pass *pass;
     RenderCounters cnt;
 } Worker;
 
@@ -100,6 +105,27 @@ static void run_pass(Pass *p, Worker *wk, int nthreads)
     for (int i = 1; i < nthreads; i++)
         if (started[i])
             pthread_join(tid[i], NULL);
+}
+
+/* nt zeroed Workers on cache-line boundaries (pt_malloc gives 16-byte
+ * alignment only): over-allocate a line and keep the raw pointer just
+ * before the first Worker.  Free with free_workers(). */
+static Worker *aligned_workers(int nt)
+{
+    size_t bytes = (size_t)nt * sizeof(Worker) + RENDER_CACHE_LINE + sizeof(void *);
+    unsigned char *raw = pt_calloc(1, bytes);
+    if (!raw)
+        return NULL;
+    uintptr_t a = ((uintptr_t)(raw + sizeof(void *)) + RENDER_CACHE_LINE - 1) &
+                  ~(uintptr_t)(RENDER_CACHE_LINE - 1);
+    ((void **)a)[-1] = raw;
+    return (Worker *)a;
+}
+
+static void free_workers(Worker *wk)
+{
+    if (wk)
+        pt_free(((void **)wk)[-1]);
 }
 
 static int thread_count(const PtOptions *opt, int rows)
@@ -237,9 +263,13 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
     memset(rgba, 0, (size_t)w * (size_t)h * 4 * sizeof *rgba);
 
     int nt = thread_count(opt, y1 - y0 + 1);
-    Worker *wk = pt_calloc((size_t)nt, sizeof *wk);
+    Worker *wk = aligned_workers(nt);
     if (!wk)
         return fail(err, PT_ERR_NOMEM, "out of memory");
+    if (!bvh_build(&ctx.bvh, s->objects, s->n_objects, nt, false)) {
+        free_workers(wk);
+        return fail(err, PT_ERR_NOMEM, "out of memory");
+    }
     double t1 = now_seconds();
 
     int rc = PT_OK;
@@ -301,6 +331,7 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         stats->prepare_seconds = t1 - t0;
         stats->trace_seconds = t2 - t1;
     }
-    pt_free(wk);
+    bvh_free(&ctx.bvh);
+    free_workers(wk);
     return rc;
 }

@@ -6,6 +6,7 @@
 
 #include "povtrace.h"
 #include "scene/scene.h"
+#include "accel/bvh.h"
 
 /* Relative start of every secondary ray (reflected, refracted, shadow):
  * hits closer than RENDER_TMIN_REL * (max |coordinate| of the origin + the
@@ -22,7 +23,8 @@
  * objects); deeper nesting is treated as the innermost tracked medium. */
 #define RENDER_MAX_MEDIA 16
 
-/* Per-thread counters, summed into PtStats at the end. */
+/* Per-thread counters, summed into PtStats at the end.  Each thread's
+ * copy sits on its own cache lines (see Worker in render.c). */
 typedef struct RenderCounters {
     unsigned long long rays, shadow_rays, samples, tests;
 } RenderCounters;
@@ -39,6 +41,7 @@ typedef struct RenderCtx {
     const PtOptions *opt;
     int width, height;
     MediumStack camera_media; /* interiors containing the camera */
+    Bvh bvh;                  /* over scene->objects, built by pt_render */
 } RenderCtx;
 
 /* A sample: linear rgb and alpha. */

@@ -86,10 +86,42 @@ static double spot_factor(const Light *l, Vec3 ldir)
     return k;
 }
 
+/* State of one shadow feeler while the BVH hands it objects. */
+typedef struct Feeler {
+    const Ray *r;
+    double tmin, tmax;
+    Rgb lc;
+    HitList hl;
+    unsigned long long *tests;
+} Feeler;
+
+/* BVH visitor: filter the light by every crossing of object o; true (stop)
+ * once nothing gets through. */
+static bool feeler_visit(void *vf, const Object *o)
+{
+    Feeler *f = vf;
+    f->hl.n = 0;
+    (*f->tests)++;
+    object_intersect(o, f->r, f->tmin, f->tmax, &f->hl);
+    for (int k = 0; k < f->hl.n; k++) {
+        Vec3 q = v3_madd(f->r->o, f->r->d, f->hl.hits[k].t);
+        Colour c = render_pigment_at(f->hl.hits[k].obj, q);
+        if (c.f == 0.0 && c.t == 0.0) {
+            f->lc = rgb(0, 0, 0);
+            return true;
+        }
+        f->lc = rgb_mul(f->lc, rgb(c.f * c.r + c.t, c.f * c.g + c.t, c.f * c.b + c.t));
+        if (rgb_max(f->lc) <= 0.0)
+            return true;
+    }
+    return false;
+}
+
 /* The shadow feeler collects every crossing of the segment (p, light) and
  * multiplies the light by (filter * pigment + transmit) of each surface
  * crossed, as POV-Ray 3.7 does (measured: a plane of rgbft <.7,.5,.3,.2,.3>
- * passes .44 .40 .36 of the light).  An opaque crossing ends the search. */
+ * passes .44 .40 .36 of the light).  An opaque crossing ends the search
+ * (the BVH's any-hit traversal stops there). */
 Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
                           Vec3 ldir, double ldist, double tmin)
 {
@@ -108,34 +140,13 @@ Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light
         return lc;
     cnt->shadow_rays++;
     Ray r = {p, ldir};
-    double tmax = isfinite(ldist) ? ldist : DBL_MAX;
-    const Scene *s = ctx->scene;
     Hit buf[16];
-    HitList hl;
-    hitlist_init(&hl, buf, 16);
-    for (int i = 0; i < s->n_objects; i++) {
-        const Object *o = s->objects[i];
-        if (o->flags & OBJ_NO_SHADOW)
-            continue;
-        hl.n = 0;
-        cnt->tests++;
-        object_intersect(o, &r, tmin, tmax, &hl);
-        for (int k = 0; k < hl.n; k++) {
-            Vec3 q = v3_madd(r.o, r.d, hl.hits[k].t);
-            Colour c = render_pigment_at(hl.hits[k].obj, q);
-            if (c.f == 0.0 && c.t == 0.0) {
-                hitlist_free(&hl);
-                return rgb(0, 0, 0);
-            }
-            lc = rgb_mul(lc, rgb(c.f * c.r + c.t, c.f * c.g + c.t, c.f * c.b + c.t));
-            if (rgb_max(lc) <= 0.0) {
-                hitlist_free(&hl);
-                return rgb(0, 0, 0);
-            }
-        }
-    }
-    hitlist_free(&hl);
-    return lc;
+    Feeler f = {.r = &r, .tmin = tmin, .tmax = isfinite(ldist) ? ldist : DBL_MAX, .lc = lc,
+                .tests = &cnt->tests};
+    hitlist_init(&f.hl, buf, 16);
+    bvh_segment(&ctx->bvh, &r, f.tmin, f.tmax, OBJ_NO_SHADOW, feeler_visit, &f);
+    hitlist_free(&f.hl);
+    return f.lc;
 }
 
 /* Empirical Fresnel-like curve F(x) = A/(x - B)^2 - C of the normalised

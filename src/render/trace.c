@@ -1,5 +1,5 @@
-/* trace.c — render stage: the recursive tracer.  Nearest hit over the
- * object list, POV-Ray 3.7's local lighting (ambient, diffuse with
+/* trace.c — render stage: the recursive tracer.  Nearest hit through the
+ * BVH (src/accel/), POV-Ray 3.7's local lighting (ambient, diffuse with
  * brilliance, phong, specular, metallic highlights), reflection, and
  * transmission with refraction by Snell's law.
  *
@@ -20,30 +20,7 @@
 bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                     unsigned skip_flags, Hit *out)
 {
-    const Scene *s = ctx->scene;
-    Hit buf[16];
-    HitList hl;
-    hitlist_init(&hl, buf, 16);
-    double best = DBL_MAX;
-    bool found = false;
-    for (int i = 0; i < s->n_objects; i++) {
-        const Object *o = s->objects[i];
-        if (o->flags & skip_flags)
-            continue;
-        hl.n = 0;
-        cnt->tests++;
-        if (object_intersect(o, r, tmin, best, &hl) == 0)
-            continue;
-        for (int k = 0; k < hl.n; k++) {
-            if (hl.hits[k].t < best) {
-                best = hl.hits[k].t;
-                *out = hl.hits[k];
-                found = true;
-            }
-        }
-    }
-    hitlist_free(&hl);
-    return found;
+    return bvh_nearest(&ctx->bvh, r, tmin, DBL_MAX, skip_flags, out, &cnt->tests);
 }
 
 /* POV-Ray's grey intensity.  A transmitted ray is traced only if both the

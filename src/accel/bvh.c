@@ -1,0 +1,188 @@
+/* bvh.c — render stage (acceleration): BVH queries.  Nearest hit with
+ * ordered traversal (the child on the side the ray comes from first, by
+ * the sign of the ray direction along the node's split axis), any-hit
+ * segment traversal for shadow feelers, and the plain list used for small
+ * scenes.  The tree is built in bvh_build.c. */
+#include "accel/bvh.h"
+
+#include <float.h>
+#include <math.h>
+
+#include "util/alloc.h"
+
+/* Deepest traversal stack.  The tree is at most 96 + 32 levels deep
+ * (bvh_build.c: median splits from depth 96 on halve the count), and
+ * traversal down a depth-d path holds at most d + 1 entries. */
+#define BVH_STACK 160
+
+/* Slack on the slab interval, relative to |t|.  The slab distances are
+ * computed in double from float boxes rounded outward; a surface lying on
+ * its own box (a box, a disc in a coordinate plane) yields a hit t and a
+ * slab t that may differ in the last bits.  Widening the interval by
+ * 1e-9 |t| (far above the 1e-16 relative rounding, far below any object
+ * size that matters) makes the test conservative, as Ize ("Robust BVH ray
+ * traversal", JCGT 2013) does with his 1 + 2 gamma factor. */
+#define BVH_SLAB_SLACK 1e-9
+
+/* Ray data the slab test needs, computed once per query.  inv = 1/d keeps
+ * the sign of a zero component (1/-0 = -inf), so `neg` picks the near
+ * plane as in Williams et al., "An efficient and robust ray-box
+ * intersection algorithm", JGT 2005. */
+typedef struct RayPre {
+    double o[3], inv[3];
+    int neg[3];
+} RayPre;
+
+static RayPre ray_pre(const Ray *r)
+{
+    RayPre p;
+    double d[3] = {r->d.x, r->d.y, r->d.z};
+    p.o[0] = r->o.x;
+    p.o[1] = r->o.y;
+    p.o[2] = r->o.z;
+    for (int a = 0; a < 3; a++) {
+        p.inv[a] = 1.0 / d[a];
+        p.neg[a] = signbit(p.inv[a]) ? 1 : 0;
+    }
+    return p;
+}
+
+/* Does the segment (t0, t1) of the ray meet the node's box?  A product
+ * 0 * inf (origin on a slab plane of a ray parallel to it) is NaN; the
+ * comparisons below are false for NaN, so such a slab does not narrow the
+ * interval: the test errs on the side of a hit, never a miss. */
+static inline bool slab_hit(const BvhNode *n, const RayPre *p, double t0, double t1)
+{
+    for (int a = 0; a < 3; a++) {
+        double tn = ((double)n->b[p->neg[a]][a] - p->o[a]) * p->inv[a];
+        double tf = ((double)n->b[1 - p->neg[a]][a] - p->o[a]) * p->inv[a];
+        if (tn > t0)
+            t0 = tn;
+        if (tf < t1)
+            t1 = tf;
+    }
+    return t0 <= t1 + BVH_SLAB_SLACK * (fabs(t0) + fabs(t1));
+}
+
+/* Nearest-hit state shared by the list and tree loops. */
+typedef struct Nearest {
+    const Ray *r;
+    double tmin, best;
+    uint32_t best_order;
+    unsigned skip;
+    bool found;
+    Hit *out;
+    HitList hl;
+    unsigned long long *tests;
+} Nearest;
+
+/* Intersect one object, keeping its hits that beat the current best (a
+ * tie goes to the lower scene index). */
+static void near_try(Nearest *s, const Object *o, uint32_t order)
+{
+    if (o->flags & s->skip)
+        return;
+    s->hl.n = 0;
+    (*s->tests)++;
+    /* nextafter: hits at exactly `best` are reported, for the tie rule. */
+    if (object_intersect(o, s->r, s->tmin, nextafter(s->best, INFINITY), &s->hl) == 0)
+        return;
+    for (int k = 0; k < s->hl.n; k++) {
+        double t = s->hl.hits[k].t;
+        if (t < s->best || (t == s->best && s->found && order < s->best_order)) {
+            s->best = t;
+            s->best_order = order;
+            *s->out = s->hl.hits[k];
+            s->found = true;
+        }
+    }
+}
+
+bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
+                 Hit *out, unsigned long long *tests)
+{
+    Hit buf[16];
+    Nearest s = {.r = r, .tmin = tmin, .best = tmax, .skip = skip_flags, .out = out,
+                 .tests = tests};
+    hitlist_init(&s.hl, buf, 16);
+    for (int i = 0; i < b->n_unbounded; i++)
+        near_try(&s, b->unbounded[i], b->unb_order[i]);
+    if (b->flat) {
+        for (int i = 0; i < b->n_prims; i++)
+            near_try(&s, b->prims[i], (uint32_t)i);
+    } else if (b->n_nodes > 0) {
+        RayPre p = ray_pre(r);
+        uint32_t stack[BVH_STACK];
+        int sp = 0;
+        stack[sp++] = 0;
+        while (sp > 0) {
+            const BvhNode *n = &b->nodes[stack[--sp]];
+            if (!slab_hit(n, &p, tmin, s.best))
+                continue;
+            if (n->count) {
+                for (uint32_t i = n->first; i < n->first + n->count; i++)
+                    near_try(&s, b->prims[i], b->order[i]);
+            } else {
+                int nf = p.neg[n->axis];
+                stack[sp++] = n->first + (uint32_t)(1 - nf); /* far child, later */
+                stack[sp++] = n->first + (uint32_t)nf;       /* near child, next */
+            }
+        }
+    }
+    hitlist_free(&s.hl);
+    return s.found;
+}
+
+bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
+                 BvhVisit visit, void *ctx)
+{
+    for (int i = 0; i < b->n_unbounded; i++)
+        if (!(b->unbounded[i]->flags & skip_flags) && visit(ctx, b->unbounded[i]))
+            return true;
+    if (b->flat) {
+        for (int i = 0; i < b->n_prims; i++)
+            if (!(b->prims[i]->flags & skip_flags) && visit(ctx, b->prims[i]))
+                return true;
+        return false;
+    }
+    if (b->n_nodes == 0)
+        return false;
+    RayPre p = ray_pre(r);
+    uint32_t stack[BVH_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const BvhNode *n = &b->nodes[stack[--sp]];
+        if (!slab_hit(n, &p, tmin, tmax))
+            continue;
+        if (n->count) {
+            for (uint32_t i = n->first; i < n->first + n->count; i++)
+                if (!(b->prims[i]->flags & skip_flags) && visit(ctx, b->prims[i]))
+                    return true;
+        } else {
+            int nf = p.neg[n->axis];
+            stack[sp++] = n->first + (uint32_t)(1 - nf);
+            stack[sp++] = n->first + (uint32_t)nf;
+        }
+    }
+    return false;
+}
+
+size_t bvh_bytes(const Bvh *b)
+{
+    return (size_t)b->n_nodes * sizeof(BvhNode) +
+           (size_t)(b->flat ? 0 : b->n_prims) * (sizeof(Object *) + sizeof(uint32_t)) +
+           (size_t)b->n_unbounded * (sizeof(Object *) + sizeof(uint32_t));
+}
+
+void bvh_free(Bvh *b)
+{
+    pt_free(b->nodes);
+    if (!b->flat) {
+        pt_free(b->prims);
+        pt_free(b->order);
+    }
+    pt_free(b->unbounded);
+    pt_free(b->unb_order);
+    *b = (Bvh){0};
+}

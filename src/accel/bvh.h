@@ -1,0 +1,71 @@
+/* bvh.h — render stage (acceleration): a bounding volume hierarchy over
+ * the scene's objects, built once before a render and read-only during it.
+ * Works for any ObjectClass through the world boxes object_prepare() left
+ * in Object.wbox; objects without a finite box (planes, inverses, infinite
+ * CSG) are kept in a separate list that every query visits. */
+#ifndef PT_BVH_H
+#define PT_BVH_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "scene/scene.h"
+
+/* Below this many bounded objects the BVH is a plain list (no boxes, no
+ * nodes): measured with bench/bvh_bench (bvh_cross), the tree wins from
+ * about 8 spheres on; a handful of objects is faster tested directly. */
+#define BVH_MIN_OBJECTS 8
+
+/* Most objects in one leaf; the SAH may make smaller leaves. */
+#define BVH_MAX_LEAF 4
+
+/* One node of the flattened tree, 32 bytes.  Boxes are stored in float,
+ * rounded outward, as b[0] = lo and b[1] = hi.  An inner node (count == 0)
+ * has its two children at nodes[first] and nodes[first + 1], split along
+ * `axis` (child 0 holds the lower centroids); a leaf holds prims
+ * [first, first + count). */
+typedef struct BvhNode {
+    float b[2][3];
+    uint32_t first;
+    uint16_t count;
+    uint16_t axis;
+} BvhNode;
+
+typedef struct Bvh {
+    BvhNode *nodes;
+    int n_nodes;
+    const Object **prims; /* bounded objects in leaf order (or all, when flat) */
+    uint32_t *order;      /* original scene index of each prim (ties) */
+    int n_prims;
+    const Object **unbounded; /* visited by every query, scene order */
+    uint32_t *unb_order;
+    int n_unbounded;
+    bool flat; /* no tree: prims is the scene's list, tested in order */
+} Bvh;
+
+/* Build over objs[0..n) (wbox already computed), using up to `threads`
+ * threads (<= 0: one).  Binned SAH (Wald, "On fast construction of
+ * SAH-based bounding volume hierarchies", IEEE RT 2007).  Fewer than
+ * BVH_MIN_OBJECTS bounded objects, or force_flat, give a plain list.
+ * Returns false if memory ran out (b is then empty and may be freed). */
+bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, bool force_flat);
+void bvh_free(Bvh *b);
+
+/* Nearest hit with t in (tmin, tmax) among objects with none of skip_flags;
+ * ties in t go to the object earliest in the scene, as the plain list
+ * gives them.  *tests counts object intersection calls. */
+bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
+                 Hit *out, unsigned long long *tests);
+
+/* Any-hit traversal: calls visit(ctx, o) for every object with none of
+ * skip_flags whose box the segment (tmin, tmax) of r meets (and every
+ * unbounded one), nearest subtrees first, until visit returns true.
+ * Returns true if a visit stopped it. */
+typedef bool (*BvhVisit)(void *ctx, const Object *o);
+bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
+                 BvhVisit visit, void *ctx);
+
+/* Bytes held by the built structure (nodes and prim arrays). */
+size_t bvh_bytes(const Bvh *b);
+
+#endif /* PT_BVH_H */

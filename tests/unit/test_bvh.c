@@ -1,0 +1,293 @@
+/* test_bvh.c — tests of the acceleration stage (src/accel/bvh*.c): on
+ * random scenes with fixed seeds (spheres, boxes, flat discs, cylinders,
+ * rotated and scaled copies, planes, inverses), the tree's nearest hit
+ * equals the brute-force list's (same object, same t, ties to the earlier
+ * object), and the any-hit traversal visits every object the segment
+ * really crosses and stops when told; also 0 and 1 objects, only unbounded
+ * objects, degenerate (flat, identical, point-like) boxes, axis-parallel
+ * rays starting on slab planes, a pathological size series that drives
+ * the SAH to its depth cap, and a parallel build of 60000 objects. */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "accel/bvh.h"
+#include "scene/scene.h"
+#include "shapes/shapes.h"
+
+static int failures, checks;
+
+static void check(int ok, const char *what)
+{
+    checks++;
+    if (!ok && failures++ < 20)
+        printf("FAIL: %s\n", what);
+}
+
+/* xorshift64* (Vigna, "An experimental exploration of Marsaglia's xorshift
+ * generators, scrambled", 2016): fixed seeds, same scenes everywhere. */
+static unsigned long long rng_state;
+static double rnd(void)
+{
+    rng_state ^= rng_state >> 12;
+    rng_state ^= rng_state << 25;
+    rng_state ^= rng_state >> 27;
+    return (double)((rng_state * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
+}
+static double rndr(double a, double b) { return a + (b - a) * rnd(); }
+static Vec3 rnd_vec(double a, double b) { return v3(rndr(a, b), rndr(a, b), rndr(a, b)); }
+
+static Vec3 rnd_dir(void)
+{
+    /* One ray in four is axis-parallel (two zero components, signed zeros
+     * included), the case the slab test must not turn into NaN. */
+    if (rnd() < 0.25) {
+        int a = (int)(rnd() * 3);
+        double s = rnd() < 0.5 ? -1.0 : 1.0;
+        Vec3 d = v3(rnd() < 0.5 ? 0.0 : -0.0, rnd() < 0.5 ? 0.0 : -0.0, rnd() < 0.5 ? 0.0 : -0.0);
+        if (a == 0)
+            d.x = s;
+        else if (a == 1)
+            d.y = s;
+        else
+            d.z = s;
+        return d;
+    }
+    for (;;) {
+        Vec3 d = rnd_vec(-1, 1);
+        double l = v3_len(d);
+        if (l > 0.1 && l <= 1.0)
+            return v3_scale(d, 1.0 / l);
+    }
+}
+
+static Object *rnd_object(Arena *a, double spread, int kinds)
+{
+    Vec3 c = rnd_vec(-spread, spread);
+    double r = rndr(0.05, 1.0);
+    Object *o;
+    switch ((int)(rnd() * kinds)) {
+    case 0:
+        o = sphere_new(a, c, r);
+        break;
+    case 1:
+        o = box_new(a, v3_sub(c, rnd_vec(0, r)), v3_add(c, rnd_vec(0, r)));
+        break;
+    case 2: /* flat in y: a degenerate (zero-thickness) box */
+        o = disc_new(a, c, v3(0, 1, 0), r, 0.0);
+        break;
+    case 3:
+        o = cylinder_new(a, c, v3_add(c, rnd_vec(-1, 1)), r * 0.5, false);
+        break;
+    default: { /* a rotated, scaled copy */
+        o = sphere_new(a, v3(0, 0, 0), 1.0);
+        Transform t;
+        transform_identity(&t);
+        transform_scale(&t, rnd_vec(0.1, 1.0));
+        Transform rt;
+        transform_identity(&rt);
+        transform_rotate(&rt, rnd_vec(0, 360));
+        transform_compose(&t, &rt);
+        Transform tt;
+        transform_identity(&tt);
+        transform_translate(&tt, c);
+        transform_compose(&t, &tt);
+        object_transform(a, o, &t);
+        break;
+    }
+    }
+    if (o && rnd() < 0.05)
+        o->flags |= OBJ_INVERSE;
+    return o;
+}
+
+/* Visitor for bvh_segment: records which objects really cross (tmin, tmax). */
+typedef struct Seen {
+    const Ray *r;
+    double tmin, tmax;
+    unsigned char *crossed; /* per scene index */
+    Object **objs;
+    int n;
+    bool stop_at_first;
+} Seen;
+
+static int index_of(Seen *s, const Object *o)
+{
+    for (int i = 0; i < s->n; i++)
+        if (s->objs[i] == o)
+            return i;
+    return -1;
+}
+
+static bool seen_visit(void *vs, const Object *o)
+{
+    Seen *s = vs;
+    Hit buf[8];
+    HitList hl;
+    hitlist_init(&hl, buf, 8);
+    int k = object_intersect(o, s->r, s->tmin, s->tmax, &hl);
+    hitlist_free(&hl);
+    if (k > 0)
+        s->crossed[index_of(s, o)] = 1;
+    return k > 0 && s->stop_at_first;
+}
+
+/* Compare tree and list on `nrays` random rays; origins near the scene,
+ * some exactly on a box's face plane. */
+static void compare(const char *name, Object **objs, int n, int nrays, double spread, int threads)
+{
+    for (int i = 0; i < n; i++)
+        object_prepare(objs[i]);
+    Bvh tree, list;
+    bool ok1 = bvh_build(&tree, objs, n, threads, false);
+    bool ok2 = bvh_build(&list, objs, n, 1, true);
+    check(ok1 && ok2, "build succeeds");
+    if (!ok1 || !ok2)
+        return;
+    unsigned char *c1 = calloc((size_t)n + 1, 1), *c2 = calloc((size_t)n + 1, 1);
+    int bad_near = 0, bad_any = 0, bad_stop = 0, hits = 0;
+    for (int k = 0; k < nrays; k++) {
+        Ray r = {rnd_vec(-1.5 * spread, 1.5 * spread), rnd_dir()};
+        if (n > 0 && k % 5 == 0) {
+            /* Start on a face plane of an object's box. */
+            const BBox *b = &objs[(int)(rnd() * n)]->wbox;
+            if (!bbox_is_infinite(b))
+                r.o.x = rnd() < 0.5 ? b->lo.x : b->hi.x;
+        } else if (n > 0 && k % 5 == 1) {
+            /* Aim at a random bounded object's box centre. */
+            const BBox *b = &objs[(int)(rnd() * n)]->wbox;
+            if (!bbox_is_infinite(b))
+                r.d = v3_norm(v3_sub(v3_scale(v3_add(b->lo, b->hi), 0.5), r.o));
+        }
+        double tmin = 1e-9;
+        Hit h1, h2;
+        unsigned long long tests = 0;
+        bool f1 = bvh_nearest(&tree, &r, tmin, DBL_MAX, 0, &h1, &tests);
+        bool f2 = bvh_nearest(&list, &r, tmin, DBL_MAX, 0, &h2, &tests);
+        hits += f2;
+        if (f1 != f2 || (f1 && (h1.t != h2.t || h1.obj != h2.obj)))
+            bad_near++;
+        double tmax = rndr(0.5, 3.0) * spread;
+        memset(c1, 0, (size_t)n + 1);
+        memset(c2, 0, (size_t)n + 1);
+        Seen s1 = {&r, tmin, tmax, c1, objs, n, false}, s2 = {&r, tmin, tmax, c2, objs, n, false};
+        bvh_segment(&tree, &r, tmin, tmax, 0, seen_visit, &s1);
+        bvh_segment(&list, &r, tmin, tmax, 0, seen_visit, &s2);
+        if (memcmp(c1, c2, (size_t)n + 1) != 0)
+            bad_any++;
+        s1.stop_at_first = s2.stop_at_first = true;
+        bool a1 = bvh_segment(&tree, &r, tmin, tmax, 0, seen_visit, &s1);
+        bool a2 = bvh_segment(&list, &r, tmin, tmax, 0, seen_visit, &s2);
+        if (a1 != a2)
+            bad_stop++;
+    }
+    char msg[200];
+    snprintf(msg, sizeof msg, "%s: nearest hit equals brute force (%d of %d rays differ)", name,
+             bad_near, nrays);
+    check(bad_near == 0, msg);
+    snprintf(msg, sizeof msg, "%s: any-hit visits every crossed object (%d differ)", name,
+             bad_any);
+    check(bad_any == 0, msg);
+    snprintf(msg, sizeof msg, "%s: any-hit early stop agrees (%d differ)", name, bad_stop);
+    check(bad_stop == 0, msg);
+    printf("%-28s %6d objects (%d unbounded, %s, %d nodes): %d rays, %d hit\n", name, n,
+           tree.n_unbounded, tree.flat ? "flat" : "tree", tree.n_nodes, nrays, hits);
+    free(c1);
+    free(c2);
+    bvh_free(&tree);
+    bvh_free(&list);
+}
+
+static void random_scene(const char *name, unsigned long long seed, int n, int kinds,
+                         int planes, int threads)
+{
+    rng_state = seed;
+    Arena a;
+    arena_init(&a);
+    Object **objs = calloc((size_t)n + (size_t)planes + 1, sizeof *objs);
+    int m = 0;
+    for (int i = 0; i < n; i++)
+        objs[m++] = rnd_object(&a, 10.0, kinds);
+    for (int i = 0; i < planes; i++)
+        objs[m++] = plane_new(&a, v3_norm(rnd_vec(-1, 1)), rndr(-12, 12));
+    compare(name, objs, m, n > 10000 ? 2000 : 4000, 10.0, threads);
+    free(objs);
+    arena_free(&a);
+}
+
+/* Boxes that defeat the centroid split: all equal, all on one point. */
+static void degenerate_scenes(void)
+{
+    rng_state = 7;
+    Arena a;
+    arena_init(&a);
+    Object *objs[300];
+    for (int i = 0; i < 300; i++)
+        objs[i] = sphere_new(&a, v3(1, 2, 3), 0.5);
+    compare("300 identical spheres", objs, 300, 2000, 3.0, 1);
+    /* Ties: the earliest object must win. */
+    for (int i = 0; i < 300; i++)
+        object_prepare(objs[i]);
+    Bvh b;
+    check(bvh_build(&b, objs, 300, 1, false), "build identical spheres");
+    Ray r = {v3(1, 2, -10), v3(0, 0, 1)};
+    Hit h;
+    unsigned long long t = 0;
+    check(bvh_nearest(&b, &r, 0, DBL_MAX, 0, &h, &t) && h.obj == objs[0],
+          "a tie in t goes to the first object in the scene");
+    bvh_free(&b);
+    /* Zero-size boxes (radius-0 spheres) mixed with ordinary ones. */
+    for (int i = 0; i < 300; i++)
+        objs[i] = sphere_new(&a, rnd_vec(-5, 5), i % 3 ? 0.0 : 0.7);
+    compare("point boxes", objs, 300, 2000, 5.0, 1);
+    /* Sizes in a geometric series: every SAH split peels off one object. */
+    for (int i = 0; i < 300; i++)
+        objs[i] = sphere_new(&a, v3(pow(1.3, -i) * 100.0, 0, 0), pow(1.3, -i) * 10.0);
+    compare("geometric series", objs, 300, 2000, 100.0, 1);
+    arena_free(&a);
+}
+
+static void small_scenes(void)
+{
+    Arena a;
+    arena_init(&a);
+    Object *objs[4];
+    Bvh b;
+    Hit h;
+    unsigned long long t = 0;
+    check(bvh_build(&b, objs, 0, 1, false), "0 objects builds");
+    Ray r = {v3(0, 0, -5), v3(0, 0, 1)};
+    check(!bvh_nearest(&b, &r, 0, DBL_MAX, 0, &h, &t), "0 objects: no hit");
+    bvh_free(&b);
+    objs[0] = sphere_new(&a, v3(0, 0, 0), 1);
+    object_prepare(objs[0]);
+    check(bvh_build(&b, objs, 1, 1, false), "1 object builds");
+    check(bvh_nearest(&b, &r, 0, DBL_MAX, 0, &h, &t) && fabs(h.t - 4.0) < 1e-12,
+          "1 object: hit at t = 4");
+    check(!bvh_nearest(&b, &r, 0, DBL_MAX, OBJ_NO_SHADOW * 0 + OBJ_NO_IMAGE, &h, &t) ||
+              !(objs[0]->flags & OBJ_NO_IMAGE),
+          "skip flags respected");
+    bvh_free(&b);
+    objs[0]->flags |= OBJ_NO_IMAGE;
+    check(bvh_build(&b, objs, 1, 1, false) && !bvh_nearest(&b, &r, 0, DBL_MAX, OBJ_NO_IMAGE, &h, &t),
+          "an object with a skip flag is invisible");
+    bvh_free(&b);
+    arena_free(&a);
+    random_scene("only planes", 11, 0, 1, 5, 1);
+    random_scene("3 spheres (flat list)", 12, 3, 1, 0, 1);
+}
+
+int main(void)
+{
+    small_scenes();
+    degenerate_scenes();
+    random_scene("spheres", 1, 500, 1, 0, 1);
+    random_scene("mixed kinds + planes", 2, 800, 5, 3, 1);
+    random_scene("mixed kinds, 2 threads", 3, 800, 5, 2, 2);
+    random_scene("flat discs", 4, 400, 3, 0, 1);
+    random_scene("60000 spheres, 2 threads", 5, 60000, 2, 1, 2);
+    printf("%d checks, %d failures\n", checks, failures);
+    return failures ? 1 : 0;
+}
