@@ -198,6 +198,29 @@ int main(void)
     k = hits(empty, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
     check(k == 0, "disjoint intersection: no hits");
 
+    /* Coincident faces: box F = [-1,1]^3 minus G = [-.5,.5]^2 x [-1,.2],
+     * whose front faces share z = -1.  Closed solids in exact arithmetic:
+     * F's face inside G's footprint is on G's boundary, hence removed; G's
+     * face is on F's boundary, hence kept.  Oblique rays make the rounded
+     * hit point land on either side of z = -1: the first hit must still be
+     * G's face at z = -1 for every ray. */
+    Object *F = box_new(&ar, v3(-1, -1, -1), v3(1, 1, 1));
+    Object *G = box_new(&ar, v3(-0.5, -0.5, -1), v3(0.5, 0.5, 0.2));
+    Object *fg = csg2(&ar, CSG_DIFFERENCE, F, G);
+    object_prepare(fg);
+    int bad = 0;
+    for (int i = 0; i < 1000; i++) {
+        double a = (i % 37) / 37.0 - 0.5, b = (i % 23) / 23.0 - 0.5;
+        Vec3 tgt = v3(0.8 * a, 0.8 * b, -1);
+        Vec3 org = v3(0.3 * b - 0.1, 0.2 * a + 0.05, -7.3);
+        k = hits(fg, org, v3_sub(tgt, org), 0, 1e30, h);
+        if (k < 1 || h[0].obj != G || fabs(org.z + h[0].t * (tgt.z - org.z) + 1) > 1e-12)
+            bad++;
+    }
+    char cmsg[96];
+    snprintf(cmsg, sizeof cmsg, "flush-cut difference: %d of 1000 rays see other than G's face", bad);
+    check(bad == 0, cmsg);
+
     arena_free(&ar);
     printf("test_csg: %d checks, %d failures\n", checks, failures);
     return failures ? 1 : 0;
