@@ -20,7 +20,7 @@ if command -v povray >/dev/null 2>&1; then
     echo "[Bench]" >"$tmp/pov.ini"
     export POVINI="$tmp/pov.ini"
     row "povray 16x16 one sphere" povray +I"$scene" +O"$tmp/pov.png" $sw
-    awk '/^povtrace 16x16/{a=$4} /^povray 16x16/{p=$4} END{if(a>0) printf "whole-process wall ratio povray/povtrace: %.1fx\n", p/a}' "$tmp/res"
+    awk '/^povtrace 16x16/{a=$(NF-1)} /^povray 16x16/{p=$(NF-1)} END{if(a>0) printf "whole-process wall ratio povray/povtrace: %.1fx\n", p/a}' "$tmp/res"
 fi
 awk '$0 ~ /^povtrace/ { ms=$(NF-1); kb=$NF; ok = (ms <= 10 && kb <= 15*1024) ? "meets" : "MISSES";
      printf "target <=10 ms, <=15 MB: %s (%s)\n", ok, $0 }' "$tmp/res"
