@@ -39,7 +39,8 @@ int main(int argc, char **argv)
     if (n < 1)
         n = 1;
     double *ms = calloc((size_t)n, sizeof *ms), *kb = calloc((size_t)n, sizeof *kb);
-    if (!ms || !kb)
+    double *cpu = calloc((size_t)n, sizeof *cpu);
+    if (!ms || !kb || !cpu)
         return 2;
     for (int i = 0; i < n; i++) {
         struct timespec t0, t1;
@@ -67,10 +68,15 @@ int main(int argc, char **argv)
         }
         ms[i] = (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) / 1e6;
         kb[i] = (double)ru.ru_maxrss;
+        cpu[i] = (ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1e3 +
+                 (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e3;
     }
     qsort(ms, (size_t)n, sizeof *ms, cmp_d);
     qsort(kb, (size_t)n, sizeof *kb, cmp_d);
-    printf("median_ms=%.3f min_ms=%.3f median_rss_kb=%.0f\n", ms[n / 2], ms[0], kb[n / 2]);
+    qsort(cpu, (size_t)n, sizeof *cpu, cmp_d);
+    printf("median_ms=%.3f min_ms=%.3f median_rss_kb=%.0f median_cpu_ms=%.3f\n", ms[n / 2], ms[0],
+           kb[n / 2], cpu[n / 2]);
+    free(cpu);
     free(ms);
     free(kb);
     return 0;

@@ -12,8 +12,8 @@ trap 'rm -rf "$tmp"' EXIT
 R="$b/bench/runcmd"
 scene="$src/bench/scenes/one-sphere.pov"
 sw="+W16 +H16 -D -GA -V"
-printf '%-34s %12s %12s %14s\n' "case" "median ms" "min ms" "peak RSS KiB"
-row() { name=$1; shift; set -- $("$R" "$runs" "$@"); printf '%-34s %12s %12s %14s\n' "$name" "${1#median_ms=}" "${2#min_ms=}" "${3#median_rss_kb=}"; echo "$name ${1#median_ms=} ${3#median_rss_kb=}" >>"$tmp/res"; }
+printf '%-30s %10s %10s %12s %13s\n' "case" "median ms" "min ms" "median CPU ms" "peak RSS KiB"
+row() { name=$1; shift; set -- $("$R" "$runs" "$@"); printf '%-30s %10s %10s %12s %13s\n' "$name" "${1#median_ms=}" "${2#min_ms=}" "${4#median_cpu_ms=}" "${3#median_rss_kb=}"; echo "$name ${1#median_ms=} ${3#median_rss_kb=}" >>"$tmp/res"; }
 row "povtrace --version" "$b/povtrace" --version
 row "povtrace 16x16 one sphere" "$b/povtrace" +I"$scene" +O"$tmp/pt.png" $sw
 if command -v povray >/dev/null 2>&1; then
