@@ -1,7 +1,7 @@
 // csg_nested.pov — nested CSG with textures and transforms at every level:
 // a declared object reused three times with different modifiers, textures
 // given before and after transforms, and inner textures that win over
-// outer ones.
+// outer ones, and a declared textured union re-textured on use.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 3, -7> look_at <0, 0.6, 0> angle 50 }
@@ -26,3 +26,10 @@ union {
   pigment { color rgb <0.3, 0.9, 0.9> }
   rotate <0, -20, 0> translate <2.3, 0, -0.5>
 }
+// A declared union with its own texture, re-textured where it is used: the
+// new pigment reaches the child without a texture (POV-Ray promotes
+// textures when the object enters the scene, not at #declare).
+#declare Pair = union { sphere { <-0.35, 0, 0>, 0.3 } sphere { <0.35, 0, 0>, 0.3 pigment { color rgb <0.3, 0.5, 1> } }
+  pigment { color rgb <1, 0.3, 0.2> } }
+object { Pair pigment { color rgb <0.9, 0.9, 0.2> } translate <-0.6, -0.7, -2.2> }
+object { Pair translate <0.9, -0.7, -2.2> }

@@ -266,18 +266,3 @@ bool shape_parse_modifier(Parser *P, Object **op)
     default: return false;
     }
 }
-
-void shape_finish(Parser *P, Object *o)
-{
-    if (!o->cls->csg)
-        return;
-    Csg *c = (Csg *)o;
-    for (int i = 0; i < c->n; i++) {
-        Object *ch = c->children[i];
-        if (!ch->texture)
-            ch->texture = o->texture;
-        if (!ch->interior)
-            ch->interior = o->interior;
-        shape_finish(P, ch);
-    }
-}

@@ -19,8 +19,7 @@ bool shape_parse_modifier(Parser *P, Object **o);
 /* The object whose texture a texture modifier changes: the clipped or
  * bounded object inside clip/bound nodes, o itself otherwise. */
 Object *shape_texture_target(Object *o);
-/* POV-Ray's post-processing of a finished CSG: children (at any depth)
- * without a texture or interior take their parent's. */
-void shape_finish(Parser *P, Object *o);
+/* (A CSG's texture and interior reach its untextured children when the
+ * scene is prepared for rendering: see csg_bounds in src/shapes/csg.c.) */
 
 #endif /* PT_LANG_SHAPES_H */

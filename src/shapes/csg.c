@@ -240,14 +240,25 @@ static Vec3 csg_normal(const Object *o, Vec3 p, const Hit *h)
     return v3_norm(p);
 }
 
-/* Contract: the node's world box (its transform is always NULL).  As a
- * side effect it fills every child's wbox first, so csg_intersect can cull
- * children by box: object_prepare() on the root prepares the whole tree. */
+/* Contract: the node's world box (its transform is always NULL).  As side
+ * effects, run once per render by object_prepare() on the root, top-down:
+ *  - POV-Ray's post-processing of compound objects: a child without a
+ *    texture (or interior) takes the node's.  POV-Ray does this when the
+ *    finished top-level object enters the scene, not when a CSG is
+ *    declared, so `object { Declared pigment { ... } }` still reaches the
+ *    untextured children (measured); doing it here has the same effect;
+ *  - every child's wbox is filled, so csg_intersect can cull by box. */
 static BBox csg_bounds(const Object *o)
 {
-    const Csg *c = (const Csg *)o;
-    for (int i = 0; i < c->n; i++)
-        object_prepare(c->children[i]);
+    Csg *c = (Csg *)o; /* the tree is still being set up: see above */
+    for (int i = 0; i < c->n; i++) {
+        Object *ch = c->children[i];
+        if (!ch->texture)
+            ch->texture = o->texture;
+        if (!ch->interior)
+            ch->interior = o->interior;
+        object_prepare(ch);
+    }
     if (c->n == 0) {
         BBox e = {v3(0, 0, 0), v3(0, 0, 0)};
         return e;

@@ -221,6 +221,24 @@ int main(void)
     snprintf(cmsg, sizeof cmsg, "flush-cut difference: %d of 1000 rays see other than G's face", bad);
     check(bad == 0, cmsg);
 
+    /* Texture/interior promotion at prepare time, top-down through nested
+     * nodes; a child's own texture wins. */
+    static const Texture tx_outer, tx_own;
+    static const Interior in_outer = {1.5};
+    Object *L1 = sphere_new(&ar, v3(0, 0, 0), 1), *L2 = sphere_new(&ar, v3(1, 0, 0), 1);
+    Object *L3 = sphere_new(&ar, v3(2, 0, 0), 1);
+    L2->texture = &tx_own;
+    Object *inner = csg2(&ar, CSG_UNION, L1, L2);
+    Object *outer = csg2(&ar, CSG_MERGE, inner, L3);
+    outer->texture = &tx_outer;
+    outer->interior = &in_outer;
+    check(L1->texture == NULL, "no promotion before prepare");
+    object_prepare(outer);
+    check(inner->texture == &tx_outer && L1->texture == &tx_outer && L3->texture == &tx_outer,
+          "node texture promoted to untextured children at every depth");
+    check(L2->texture == &tx_own, "a child's own texture is kept");
+    check(L1->interior == &in_outer && L2->interior == &in_outer, "interior promoted");
+
     arena_free(&ar);
     printf("test_csg: %d checks, %d failures\n", checks, failures);
     return failures ? 1 : 0;
