@@ -8,14 +8,19 @@
 #             drawn, perspective camera, depth cueing (fog), a different ASE
 #             finish per layer, transmittance on the top layer.
 #   large     (only with "large" as argument; not committed) 108,000-atom Cu
-#             crystal, for parse speed.
+#             crystal, for parse speed: written to DIR (default /tmp) as
+#             large.pov + large.ini (about 7 MB).
 #
-# Usage: scenes/exporters/ase/generate.sh [large]
-# Writes next to this script.  Needs /usr/bin/python3 with ase (python3-ase).
+# Usage: scenes/exporters/ase/generate.sh [large [DIR]]
+# Writes next to this script (large: into DIR).  Needs /usr/bin/python3 with
+# ase (python3-ase).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 cd "$here"
 what=${1:-small}
+if [ "$what" = large ]; then
+    cd "${2:-/tmp}"
+fi
 /usr/bin/python3 - "$what" <<'PY'
 import sys
 from ase.build import molecule, fcc111, add_adsorbate, bulk
