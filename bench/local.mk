@@ -38,3 +38,36 @@ bench-parse: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
 	@sh $(srcdir)/bench/parse.sh $(abs_builddir)
 bench: bench-parse
 .PHONY: bench-parse
+
+# Render benchmark against POV-Ray (bench/run.sh: bench/out/bench.txt and
+# ratios.png), speed against accuracy (bench/accuracy.sh:
+# bench/out/speed_accuracy.{txt,png}), the BVH's list/tree crossover
+# (bench/bvh_cross) and the BVH against Embree 3 (bench/embree_cmp, built
+# here only when Embree's headers are installed; never part of povtrace).
+EXTRA_PROGRAMS += bench/bvh_cross
+bench_bvh_cross_SOURCES = bench/bvh_cross.c
+bench_bvh_cross_LDADD = $(PT_LIBS)
+EXTRA_DIST += bench/run.sh bench/accuracy.sh bench/embree_cmp.c bench/scenes/glass_deep.pov
+bench/embree_cmp$(EXEEXT): $(srcdir)/bench/embree_cmp.c libpovtrace.a
+	$(CC) $(DEFS) $(AM_CPPFLAGS) $(CPPFLAGS) $(AM_CFLAGS) $(CFLAGS) -o $@ \
+		$(srcdir)/bench/embree_cmp.c $(PT_LIBS) -lembree3
+bench-bvh: bench/bvh_cross$(EXEEXT) libpovtrace.a
+	@echo "== BVH: list/tree crossover, Embree 3 =="
+	@mkdir -p bench/out
+	@./bench/bvh_cross | tee bench/out/bvh_cross.txt
+	@if [ ! -f /usr/include/embree3/rtcore.h ]; then \
+		apt-get install -y libembree-dev >/dev/null 2>&1 || \
+		sudo -n apt-get install -y libembree-dev >/dev/null 2>&1 || true; fi
+	@if [ -f /usr/include/embree3/rtcore.h ]; then \
+		$(MAKE) $(AM_MAKEFLAGS) bench/embree_cmp$(EXEEXT) >/dev/null && \
+		./bench/embree_cmp | tee bench/out/embree.txt; \
+	else echo "Embree 3 not installed: comparison skipped"; fi
+bench-render: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
+	@echo "== render: povtrace vs POV-Ray 3.7 =="
+	@sh $(srcdir)/bench/run.sh $(abs_builddir)
+bench-accuracy: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
+	@echo "== speed against accuracy =="
+	@sh $(srcdir)/bench/accuracy.sh $(abs_builddir)
+bench: bench-bvh bench-render bench-accuracy
+CLEANFILES += bench/embree_cmp$(EXEEXT)
+.PHONY: bench-bvh bench-render bench-accuracy

@@ -84,8 +84,11 @@ static void near_try(Nearest *s, const Object *o, uint32_t order)
         return;
     s->hl.n = 0;
     (*s->tests)++;
-    /* nextafter: hits at exactly `best` are reported, for the tie rule. */
-    if (object_intersect(o, s->r, s->tmin, nextafter(s->best, INFINITY), &s->hl) == 0)
+    /* Just above `best`, so hits at exactly `best` are reported (the tie
+     * rule): best > 0 is normal, and best * (1 + 2^-52) rounds up to a
+     * larger double (nextafter without the library call). */
+    double lim = s->best < DBL_MAX ? s->best * (1.0 + DBL_EPSILON) : INFINITY;
+    if (object_intersect(o, s->r, s->tmin, lim, &s->hl) == 0)
         return;
     for (int k = 0; k < s->hl.n; k++) {
         double t = s->hl.hits[k].t;
@@ -114,19 +117,36 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
         RayPre p = ray_pre(r);
         uint32_t stack[BVH_STACK];
         int sp = 0;
-        stack[sp++] = 0;
+        if (slab_hit(&b->nodes[0], &p, tmin, s.best))
+            stack[sp++] = 0;
+        /* Every node on the stack met the ray when pushed; it is tested
+         * again when popped only against the (maybe shorter) best t. */
         while (sp > 0) {
             const BvhNode *n = &b->nodes[stack[--sp]];
-            if (!slab_hit(n, &p, tmin, s.best))
-                continue;
-            if (n->count) {
-                for (uint32_t i = n->first; i < n->first + n->count; i++)
-                    near_try(&s, b->prims[i], b->order[i]);
-            } else {
+            for (;;) {
+                if (n->count) {
+                    for (uint32_t i = n->first; i < n->first + n->count; i++)
+                        near_try(&s, b->prims[i], b->order[i]);
+                    break;
+                }
+                /* Children tested here; the near one (by the direction's
+                 * sign on the split axis) is visited next, the far one
+                 * pushed. */
                 int nf = p.neg[n->axis];
-                stack[sp++] = n->first + (uint32_t)(1 - nf); /* far child, later */
-                stack[sp++] = n->first + (uint32_t)nf;       /* near child, next */
+                const BvhNode *cn = &b->nodes[n->first + (uint32_t)nf];
+                const BvhNode *cf = &b->nodes[n->first + (uint32_t)(1 - nf)];
+                bool hn = slab_hit(cn, &p, tmin, s.best), hf = slab_hit(cf, &p, tmin, s.best);
+                if (hn && hf)
+                    stack[sp++] = n->first + (uint32_t)(1 - nf);
+                if (hn)
+                    n = cn;
+                else if (hf)
+                    n = cf;
+                else
+                    break;
             }
+            while (sp > 0 && !slab_hit(&b->nodes[stack[sp - 1]], &p, tmin, s.best))
+                sp--;
         }
     }
     hitlist_free(&s.hl);

@@ -12,9 +12,10 @@
 #include "scene/scene.h"
 
 /* Below this many bounded objects the BVH is a plain list (no boxes, no
- * nodes): measured with bench/bvh_bench (bvh_cross), the tree wins from
- * about 8 spheres on; a handful of objects is faster tested directly. */
-#define BVH_MIN_OBJECTS 8
+ * nodes).  bench/bvh_cross measured the crossover (shared, noisy machine):
+ * the tree beats the list from 6-9 spheres and from 3-4 boxes on, so
+ * from 6 on for the cheapest kinds; costlier kinds (tori, CSG) gain more. */
+#define BVH_MIN_OBJECTS 6
 
 /* Most objects in one leaf; the SAH may make smaller leaves. */
 #define BVH_MAX_LEAF 4
@@ -43,12 +44,16 @@ typedef struct Bvh {
     bool flat; /* no tree: prims is the scene's list, tested in order */
 } Bvh;
 
+/* BVH_AUTO: a tree from BVH_MIN_OBJECTS bounded objects on, else a list;
+ * the others force one or the other (tests, benchmarks). */
+typedef enum BvhMode { BVH_AUTO, BVH_FORCE_LIST, BVH_FORCE_TREE } BvhMode;
+
 /* Build over objs[0..n) (wbox already computed), using up to `threads`
  * threads (<= 0: one).  Binned SAH (Wald, "On fast construction of
- * SAH-based bounding volume hierarchies", IEEE RT 2007).  Fewer than
- * BVH_MIN_OBJECTS bounded objects, or force_flat, give a plain list.
- * Returns false if memory ran out (b is then empty and may be freed). */
-bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, bool force_flat);
+ * SAH-based bounding volume hierarchies", IEEE RT 2007).  The object array
+ * must outlive b (a list refers to it).  Returns false if memory ran out
+ * (b is then empty and may be freed). */
+bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode);
 void bvh_free(Bvh *b);
 
 /* Nearest hit with t in (tmin, tmax) among objects with none of skip_flags;

@@ -16,8 +16,15 @@
 
 #include "util/alloc.h"
 
-/* Bins per axis; Wald finds 16 gives nearly full-sweep SAH quality. */
+/* Bins per axis; Wald finds 16 gives nearly full-sweep SAH quality.  Small
+ * nodes use fewer (4 + n/4): with 10^6 objects there are ~10^6 nodes and
+ * clearing and sweeping 48 bins each was half the build time. */
 #define BVH_BINS 16
+
+/* Nodes of this many objects or fewer become leaves without an SAH
+ * evaluation: two sphere tests cost about what two child box tests and
+ * one sphere test do, and this halves the number of nodes binned. */
+#define BVH_TRIVIAL_LEAF 2
 
 /* SAH costs of one box test and one object test (relative).  Object tests
  * go through a transform and a function pointer, several box tests' worth:
@@ -34,28 +41,23 @@
  * thread (starting a thread costs about as much as binning 10^4 boxes). */
 #define BVH_PARALLEL_MIN 20000
 
+/* A reference to one object during the build: its box (lo xyz, hi xyz,
+ * float, rounded outward) and its bounded index.  The records themselves
+ * are partitioned, so every pass reads memory in order (an index array
+ * into a box array made the build 2x slower on 10^6 spheres: cache misses). */
+typedef struct PrimRef {
+    float b[6];
+    uint32_t idx;
+    uint32_t pad;
+} PrimRef;
+
 typedef struct Build {
     BvhNode *nodes;
     atomic_uint used;
-    float (*box)[6]; /* per object: lo xyz, hi xyz (float, rounded outward) */
-    uint32_t *ref;
+    PrimRef *ref;
     int spawn_depth; /* subtrees above this depth may get their own thread */
 } Build;
 
-typedef struct Job {
-    Build *bd;
-    uint32_t node, lo, hi;
-    int depth;
-} Job;
-
-static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, int depth);
-
-static void *job_main(void *arg)
-{
-    Job *j = arg;
-    build_node(j->bd, j->node, j->lo, j->hi, j->depth);
-    return NULL;
-}
 
 static float round_down(double v)
 {
@@ -89,117 +91,170 @@ static void bin_empty(Bin *b)
     b->n = 0;
 }
 
-static void bin_add(Bin *b, const float *bx)
+/* Grow bin b by box bx (6 floats: lo, hi).  Plain comparisons, not
+ * fminf/fmaxf: boxes here are never NaN, and these inline. */
+static inline void bin_add(Bin *b, const float *bx)
 {
     for (int a = 0; a < 3; a++) {
-        b->lo[a] = fminf(b->lo[a], bx[a]);
-        b->hi[a] = fmaxf(b->hi[a], bx[3 + a]);
+        b->lo[a] = bx[a] < b->lo[a] ? bx[a] : b->lo[a];
+        b->hi[a] = bx[3 + a] > b->hi[a] ? bx[3 + a] : b->hi[a];
     }
 }
 
-/* Build the subtree of node `node` over ref[lo, hi). */
-static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, int depth)
+/* Box and centroid bounds of a range of references. */
+typedef struct Range {
+    Bin box;
+    float cmin[3], cmax[3];
+} Range;
+
+static void range_empty(Range *r)
+{
+    bin_empty(&r->box);
+    for (int a = 0; a < 3; a++) {
+        r->cmin[a] = INFINITY;
+        r->cmax[a] = -INFINITY;
+    }
+}
+
+static inline void range_add(Range *r, const float *bx)
+{
+    bin_add(&r->box, bx);
+    for (int a = 0; a < 3; a++) {
+        float c = 0.5f * (bx[a] + bx[3 + a]);
+        r->cmin[a] = c < r->cmin[a] ? c : r->cmin[a];
+        r->cmax[a] = c > r->cmax[a] ? c : r->cmax[a];
+    }
+}
+
+/* Bin of box bx along axis a: the same float arithmetic in binning and in
+ * partitioning, so both agree on every reference. */
+static inline int bin_of(const float *bx, int a, float cmin, float scale, int nbins)
+{
+    int k = (int)((0.5f * (bx[a] + bx[3 + a]) - cmin) * scale);
+    return k < 0 ? 0 : k >= nbins ? nbins - 1 : k;
+}
+
+typedef struct Job {
+    Build *bd;
+    uint32_t node, lo, hi;
+    const struct Range *rg;
+    int depth;
+} Job;
+
+static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi,
+                       const struct Range *rg, int depth);
+
+static void *job_main(void *arg)
+{
+    Job *j = arg;
+    build_node(j->bd, j->node, j->lo, j->hi, j->rg, j->depth);
+    return NULL;
+}
+
+/* Best binned SAH split of ref[lo, hi) (bounds rg): sets *axis (-1 if no
+ * axis has a spread of centroids), *split (first bin of the right side),
+ * scale[] and returns the cost sum(area * count) of the two sides. */
+static double sah_split(const Build *bd, uint32_t lo, uint32_t hi, const Range *rg, int nbins,
+                        int *axis, int *split, float scale[3])
+{
+    Bin bins[3][BVH_BINS];
+    double best = INFINITY;
+    *axis = -1;
+    for (int a = 0; a < 3; a++) {
+        float ext = rg->cmax[a] - rg->cmin[a];
+        scale[a] = ext > 0.0f && isfinite(ext) ? (float)(nbins * (1.0 - 1e-6) / ext) : 0.0f;
+        for (int k = 0; k < nbins; k++)
+            bin_empty(&bins[a][k]);
+    }
+    for (uint32_t i = lo; i < hi; i++) {
+        const float *bx = bd->ref[i].b;
+        for (int a = 0; a < 3; a++) {
+            if (scale[a] == 0.0f)
+                continue;
+            Bin *bn = &bins[a][bin_of(bx, a, rg->cmin[a], scale[a], nbins)];
+            bin_add(bn, bx);
+            bn->n++;
+        }
+    }
+    for (int a = 0; a < 3; a++) {
+        if (scale[a] == 0.0f)
+            continue;
+        /* Sweep from the right for the right-side areas, then from the left. */
+        double rarea[BVH_BINS];
+        uint32_t rn[BVH_BINS];
+        Bin acc;
+        bin_empty(&acc);
+        uint32_t cnt = 0;
+        for (int k = nbins - 1; k > 0; k--) {
+            bin_add(&acc, bins[a][k].lo); /* lo, hi adjacent: 6 floats */
+            cnt += bins[a][k].n;
+            rarea[k] = cnt ? half_area(acc.lo, acc.hi) : 0.0;
+            rn[k] = cnt;
+        }
+        bin_empty(&acc);
+        cnt = 0;
+        for (int k = 0; k < nbins - 1; k++) {
+            bin_add(&acc, bins[a][k].lo);
+            cnt += bins[a][k].n;
+            if (cnt == 0 || rn[k + 1] == 0)
+                continue;
+            double cost = half_area(acc.lo, acc.hi) * cnt + rarea[k + 1] * rn[k + 1];
+            if (cost < best) {
+                best = cost;
+                *axis = a;
+                *split = k + 1;
+            }
+        }
+    }
+    return best;
+}
+
+/* Build the subtree of node `node` over ref[lo, hi), whose bounds are rg
+ * (computed by the parent's partition pass, so each level reads the
+ * references twice: binning and partitioning). */
+static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const Range *rg,
+                       int depth)
 {
     BvhNode *nd = &bd->nodes[node];
     uint32_t n = hi - lo;
-    float cmin[3] = {INFINITY, INFINITY, INFINITY}, cmax[3] = {-INFINITY, -INFINITY, -INFINITY};
-    Bin all;
-    bin_empty(&all);
-    for (uint32_t i = lo; i < hi; i++) {
-        const float *bx = bd->box[bd->ref[i]];
-        bin_add(&all, bx);
-        for (int a = 0; a < 3; a++) {
-            float c = 0.5f * (bx[a] + bx[3 + a]);
-            cmin[a] = fminf(cmin[a], c);
-            cmax[a] = fmaxf(cmax[a], c);
-        }
-    }
-    memcpy(nd->b[0], all.lo, sizeof all.lo);
-    memcpy(nd->b[1], all.hi, sizeof all.hi);
+    memcpy(nd->b[0], rg->box.lo, sizeof rg->box.lo);
+    memcpy(nd->b[1], rg->box.hi, sizeof rg->box.hi);
     nd->first = lo;
     nd->count = (uint16_t)n;
     nd->axis = 0;
-    if (n <= 1)
+    if (n <= BVH_TRIVIAL_LEAF)
         return;
-
-    /* Bin along every axis with a spread of centroids. */
-    int best_axis = -1, best_split = 0;
-    double best_cost = INFINITY;
-    double scale[3];
-    if (depth < BVH_MEDIAN_DEPTH) {
-        Bin bins[3][BVH_BINS];
-        for (int a = 0; a < 3; a++) {
-            double ext = (double)cmax[a] - cmin[a];
-            scale[a] = ext > 0.0 && isfinite(ext) ? BVH_BINS * (1.0 - 1e-6) / ext : 0.0;
-            for (int k = 0; k < BVH_BINS; k++)
-                bin_empty(&bins[a][k]);
-        }
-        for (uint32_t i = lo; i < hi; i++) {
-            const float *bx = bd->box[bd->ref[i]];
-            for (int a = 0; a < 3; a++) {
-                if (scale[a] == 0.0)
-                    continue;
-                double c = 0.5 * ((double)bx[a] + bx[3 + a]);
-                int k = (int)((c - cmin[a]) * scale[a]);
-                k = k < 0 ? 0 : k >= BVH_BINS ? BVH_BINS - 1 : k;
-                bin_add(&bins[a][k], bx);
-                bins[a][k].n++;
-            }
-        }
-        for (int a = 0; a < 3; a++) {
-            if (scale[a] == 0.0)
-                continue;
-            /* Sweep from the right for the right-side areas, then from the left. */
-            double rarea[BVH_BINS];
-            uint32_t rn[BVH_BINS];
-            Bin acc;
-            bin_empty(&acc);
-            uint32_t cnt = 0;
-            for (int k = BVH_BINS - 1; k > 0; k--) {
-                bin_add(&acc, bins[a][k].lo); /* lo/hi adjacent: 6 floats */
-                cnt += bins[a][k].n;
-                rarea[k] = cnt ? half_area(acc.lo, acc.hi) : 0.0;
-                rn[k] = cnt;
-            }
-            bin_empty(&acc);
-            cnt = 0;
-            for (int k = 0; k < BVH_BINS - 1; k++) {
-                bin_add(&acc, bins[a][k].lo);
-                cnt += bins[a][k].n;
-                if (cnt == 0 || rn[k + 1] == 0)
-                    continue;
-                double cost = half_area(acc.lo, acc.hi) * cnt + rarea[k + 1] * rn[k + 1];
-                if (cost < best_cost) {
-                    best_cost = cost;
-                    best_axis = a;
-                    best_split = k + 1;
-                }
-            }
-        }
-    }
-    double area = half_area(all.lo, all.hi);
+    int nbins = n < 4 * (BVH_BINS - 4) ? 4 + (int)n / 4 : BVH_BINS;
+    int axis = -1, split = 0;
+    float scale[3];
+    double cost = INFINITY;
+    if (depth < BVH_MEDIAN_DEPTH)
+        cost = sah_split(bd, lo, hi, rg, nbins, &axis, &split, scale);
+    double area = half_area(rg->box.lo, rg->box.hi);
     if (n <= BVH_MAX_LEAF) {
-        double split = best_axis < 0 ? INFINITY
-                                     : BVH_COST_NODE + BVH_COST_OBJ * best_cost / fmax(area, DBL_MIN);
-        if (!(area > 0.0) || n * BVH_COST_OBJ <= split)
+        double sc = axis < 0 ? INFINITY : BVH_COST_NODE + BVH_COST_OBJ * cost / fmax(area, DBL_MIN);
+        if (!(area > 0.0) || n * BVH_COST_OBJ <= sc)
             return; /* a leaf */
     }
 
+    Range sub[2];
+    range_empty(&sub[0]);
+    range_empty(&sub[1]);
     uint32_t mid;
-    int axis;
-    if (best_axis >= 0) {
-        axis = best_axis;
+    if (axis >= 0) {
+        /* Each reference is examined once: kept on the left, or swapped to
+         * the right end (the one swapped in is examined next). */
         uint32_t i = lo, j = hi;
         while (i < j) {
-            const float *bx = bd->box[bd->ref[i]];
-            double c = 0.5 * ((double)bx[axis] + bx[3 + axis]);
-            int k = (int)((c - cmin[axis]) * scale[axis]);
-            if (k < best_split) {
+            const float *bx = bd->ref[i].b;
+            if (bin_of(bx, axis, rg->cmin[axis], scale[axis], nbins) < split) {
+                range_add(&sub[0], bx);
                 i++;
             } else {
-                uint32_t t = bd->ref[i];
+                PrimRef t = bd->ref[i];
                 bd->ref[i] = bd->ref[--j];
                 bd->ref[j] = t;
+                range_add(&sub[1], bd->ref[j].b);
             }
         }
         mid = i;
@@ -208,9 +263,11 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, int d
          * centroid axis, order within it left as it is. */
         axis = 0;
         for (int a = 1; a < 3; a++)
-            if ((double)cmax[a] - cmin[a] > (double)cmax[axis] - cmin[axis])
+            if (rg->cmax[a] - rg->cmin[a] > rg->cmax[axis] - rg->cmin[axis])
                 axis = a;
         mid = lo + n / 2;
+        for (uint32_t i = lo; i < hi; i++)
+            range_add(&sub[i >= mid], bd->ref[i].b);
     }
     uint32_t c = atomic_fetch_add(&bd->used, 2);
     nd->first = c;
@@ -218,15 +275,15 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, int d
     nd->axis = (uint16_t)axis;
     if (depth < bd->spawn_depth && n >= BVH_PARALLEL_MIN) {
         pthread_t tid;
-        Job j = {bd, c + 1, mid, hi, depth + 1};
+        Job j = {bd, c + 1, mid, hi, &sub[1], depth + 1};
         if (pthread_create(&tid, NULL, job_main, &j) == 0) {
-            build_node(bd, c, lo, mid, depth + 1);
+            build_node(bd, c, lo, mid, &sub[0], depth + 1);
             pthread_join(tid, NULL);
             return;
         }
     }
-    build_node(bd, c, lo, mid, depth + 1);
-    build_node(bd, c + 1, mid, hi, depth + 1);
+    build_node(bd, c, lo, mid, &sub[0], depth + 1);
+    build_node(bd, c + 1, mid, hi, &sub[1], depth + 1);
 }
 
 /* An object the tree can hold: a finite, non-empty, NaN-free world box.
@@ -240,13 +297,13 @@ static bool box_usable(const BBox *b)
            isfinite(b->lo.x + b->lo.y + b->lo.z + b->hi.x + b->hi.y + b->hi.z);
 }
 
-bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, bool force_flat)
+bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
 {
     *b = (Bvh){0};
     int nb = 0;
     for (int i = 0; i < n; i++)
         nb += box_usable(&objs[i]->wbox);
-    if (force_flat || nb < BVH_MIN_OBJECTS) {
+    if (mode == BVH_FORCE_LIST || nb == 0 || (mode == BVH_AUTO && nb < BVH_MIN_OBJECTS)) {
         b->flat = true;
         b->prims = (const Object **)objs;
         b->n_prims = n;
@@ -261,10 +318,9 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, bool force_flat)
         b->unb_order = pt_malloc((size_t)nu * sizeof *b->unb_order);
     }
     Build bd = {.nodes = b->nodes};
-    bd.box = pt_malloc((size_t)nb * sizeof *bd.box);
-    bd.ref = b->order; /* built in place: the order array is the reference list */
-    if (!b->prims || !b->order || !b->nodes || !bd.box || (nu && (!b->unbounded || !b->unb_order))) {
-        pt_free(bd.box);
+    bd.ref = pt_malloc((size_t)nb * sizeof *bd.ref);
+    if (!b->prims || !b->order || !b->nodes || !bd.ref || (nu && (!b->unbounded || !b->unb_order))) {
+        pt_free(bd.ref);
         bvh_free(b);
         return false;
     }
@@ -276,21 +332,27 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, bool force_flat)
             b->unb_order[b->n_unbounded++] = (uint32_t)i;
             continue;
         }
-        float *f = bd.box[k];
+        float *f = bd.ref[k].b;
         f[0] = round_down(w->lo.x);
         f[1] = round_down(w->lo.y);
         f[2] = round_down(w->lo.z);
         f[3] = round_up(w->hi.x);
         f[4] = round_up(w->hi.y);
         f[5] = round_up(w->hi.z);
-        bd.ref[k] = (uint32_t)k;
+        bd.ref[k].idx = (uint32_t)k;
         b->prims[k++] = objs[i]; /* temporarily in bounded order */
     }
     for (int t = threads; t > 1; t >>= 1)
         bd.spawn_depth++;
     atomic_store(&bd.used, 1);
-    build_node(&bd, 0, 0, (uint32_t)nb, 0);
-    pt_free(bd.box);
+    Range all;
+    range_empty(&all);
+    for (int i = 0; i < nb; i++)
+        range_add(&all, bd.ref[i].b);
+    build_node(&bd, 0, 0, (uint32_t)nb, &all, 0);
+    for (int i = 0; i < nb; i++)
+        b->order[i] = bd.ref[i].idx;
+    pt_free(bd.ref);
     b->n_nodes = (int)atomic_load(&bd.used);
     b->n_prims = nb;
     /* ref[] holds bounded indices in leaf order: turn it into prims[] and

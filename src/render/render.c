@@ -266,7 +266,7 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
     Worker *wk = aligned_workers(nt);
     if (!wk)
         return fail(err, PT_ERR_NOMEM, "out of memory");
-    if (!bvh_build(&ctx.bvh, s->objects, s->n_objects, nt, false)) {
+    if (!bvh_build(&ctx.bvh, s->objects, s->n_objects, nt, BVH_AUTO)) {
         free_workers(wk);
         return fail(err, PT_ERR_NOMEM, "out of memory");
     }

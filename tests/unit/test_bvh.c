@@ -79,7 +79,7 @@ static Object *rnd_object(Arena *a, double spread, int kinds)
         o = disc_new(a, c, v3(0, 1, 0), r, 0.0);
         break;
     case 3:
-        o = cylinder_new(a, c, v3_add(c, rnd_vec(-1, 1)), r * 0.5, false);
+        o = cylinder_new(a, c, v3_add(c, rnd_vec(-1, 1)), r * 0.5, BVH_AUTO);
         break;
     default: { /* a rotated, scaled copy */
         o = sphere_new(a, v3(0, 0, 0), 1.0);
@@ -141,8 +141,8 @@ static void compare(const char *name, Object **objs, int n, int nrays, double sp
     for (int i = 0; i < n; i++)
         object_prepare(objs[i]);
     Bvh tree, list;
-    bool ok1 = bvh_build(&tree, objs, n, threads, false);
-    bool ok2 = bvh_build(&list, objs, n, 1, true);
+    bool ok1 = bvh_build(&tree, objs, n, threads, BVH_FORCE_TREE);
+    bool ok2 = bvh_build(&list, objs, n, 1, BVH_FORCE_LIST);
     check(ok1 && ok2, "build succeeds");
     if (!ok1 || !ok2)
         return;
@@ -231,7 +231,7 @@ static void degenerate_scenes(void)
     for (int i = 0; i < 300; i++)
         object_prepare(objs[i]);
     Bvh b;
-    check(bvh_build(&b, objs, 300, 1, false), "build identical spheres");
+    check(bvh_build(&b, objs, 300, 1, BVH_AUTO), "build identical spheres");
     Ray r = {v3(1, 2, -10), v3(0, 0, 1)};
     Hit h;
     unsigned long long t = 0;
@@ -257,26 +257,32 @@ static void small_scenes(void)
     Bvh b;
     Hit h;
     unsigned long long t = 0;
-    check(bvh_build(&b, objs, 0, 1, false), "0 objects builds");
+    check(bvh_build(&b, objs, 0, 1, BVH_AUTO), "0 objects builds");
     Ray r = {v3(0, 0, -5), v3(0, 0, 1)};
     check(!bvh_nearest(&b, &r, 0, DBL_MAX, 0, &h, &t), "0 objects: no hit");
     bvh_free(&b);
     objs[0] = sphere_new(&a, v3(0, 0, 0), 1);
     object_prepare(objs[0]);
-    check(bvh_build(&b, objs, 1, 1, false), "1 object builds");
+    check(bvh_build(&b, objs, 1, 1, BVH_AUTO), "1 object builds");
     check(bvh_nearest(&b, &r, 0, DBL_MAX, 0, &h, &t) && fabs(h.t - 4.0) < 1e-12,
           "1 object: hit at t = 4");
+    bvh_free(&b);
+    check(bvh_build(&b, objs, 1, 1, BVH_FORCE_TREE) && !b.flat && b.n_nodes == 1,
+          "1 object, tree forced: one leaf");
+    check(bvh_nearest(&b, &r, 0, DBL_MAX, 0, &h, &t) && fabs(h.t - 4.0) < 1e-12,
+          "1 object, tree: hit at t = 4");
     check(!bvh_nearest(&b, &r, 0, DBL_MAX, OBJ_NO_SHADOW * 0 + OBJ_NO_IMAGE, &h, &t) ||
               !(objs[0]->flags & OBJ_NO_IMAGE),
           "skip flags respected");
     bvh_free(&b);
     objs[0]->flags |= OBJ_NO_IMAGE;
-    check(bvh_build(&b, objs, 1, 1, false) && !bvh_nearest(&b, &r, 0, DBL_MAX, OBJ_NO_IMAGE, &h, &t),
+    check(bvh_build(&b, objs, 1, 1, BVH_AUTO) && !bvh_nearest(&b, &r, 0, DBL_MAX, OBJ_NO_IMAGE, &h, &t),
           "an object with a skip flag is invisible");
     bvh_free(&b);
     arena_free(&a);
     random_scene("only planes", 11, 0, 1, 5, 1);
-    random_scene("3 spheres (flat list)", 12, 3, 1, 0, 1);
+    random_scene("3 spheres (tree forced)", 12, 3, 1, 0, 1);
+    random_scene("1 sphere + plane (tree)", 13, 1, 1, 1, 1);
 }
 
 int main(void)

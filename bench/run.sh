@@ -1,0 +1,149 @@
+#!/bin/sh
+# run.sh BUILD_DIR — render benchmark against POV-Ray 3.7 (issue 6).
+#
+# Every conformance scene (scenes/*.pov at 320x240, the base switches of
+# reference/SWITCHES without -GA plus the scene's .switches), the showcase
+# at 640x480 +A0.3, the 100k- and 1M-sphere loops (bench/scenes/
+# parse_spheres*.pov, shared with the parse benchmark) and a deep glass
+# scene (bench/scenes/glass_deep.pov) are rendered by povtrace and povray
+# alternately, RUNS times each (5; 3 for the sphere loops).  Both use every
+# core (2 threads here).  Two clocks:
+#   compute: each program's own phase report — POV-Ray's Parse + Bounding
+#            + Trace seconds (its end-of-run statistics), povtrace's Parse +
+#            Prepare + Trace seconds (+V statistics);
+#   wall:    the whole process, with its peak RSS (bench/runcmd, wait4).
+# Prints medians and ratios (povray / povtrace: > 1 means povtrace is
+# faster or smaller) to stdout and BUILD_DIR/bench/out/bench.txt, and
+# draws the ratios to BUILD_DIR/bench/out/ratios.png with gnuplot.
+# SCENES="a b" limits the run to those names; RUNS overrides the counts.
+set -e
+b=$(cd "${1:-.}" && pwd)
+src=$(cd "$(dirname "$0")/.." && pwd)
+R="$b/bench/runcmd"
+out="$b/bench/out"
+mkdir -p "$out"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+if ! command -v povray >/dev/null 2>&1; then
+    echo "run.sh: installing povray" >&2
+    apt-get install -y povray >/dev/null 2>&1 || sudo -n apt-get install -y povray >/dev/null 2>&1 || true
+fi
+command -v povray >/dev/null 2>&1 || { echo "run.sh: povray not available: nothing to compare with" >&2; exit 0; }
+povinc=/usr/share/povray-3.7/include
+export POVINI="$src/reference/povray.ini"
+base=$(grep -v '^#' "$src/reference/SWITCHES" | grep -v '^[[:space:]]*$' | head -n 1 | sed 's/-GA//')
+
+# one PROG SCENE_PATH TAG SWITCHES...: a single run; appends
+# "TAG parse build trace wall_ms rss_kb" to $tmp/res.
+one() {
+    prog=$1 scene=$2 tag=$3
+    shift 3
+    : >"$tmp/log"
+    dir=$(dirname "$scene")
+    if [ "$prog" = povtrace ]; then
+        set -- $(cd "$dir" && "$R" -o "$tmp/log" 1 "$b/povtrace" +I"$scene" +O"$tmp/pt.png" \
+                 +L"$dir" +L"$povinc" "$@" +V)
+        awk '/^Parse Time/ {p=$3} /^Prepare Time/ {q=$3} /^Trace Time/ {t=$3}
+             END {printf "%s %s %s ", p, q, t}' "$tmp/log" >"$tmp/phase"
+    else
+        set -- $(cd "$dir" && "$R" -o "$tmp/log" 1 povray +I"$scene" +O"$tmp/pov.png" \
+                 +L"$dir" +L"$povinc" "$@")
+        for k in Parse Bounding Trace; do
+            v=$(sed -n "s/.*$k Time:.*(\([0-9.]*\) seconds).*/\1/p" "$tmp/log" | head -n 1)
+            printf '%s ' "${v:-0}"
+        done >"$tmp/phase"
+    fi
+    case "$1" in median_ms=*) ;; *) echo "run.sh: $prog failed on $scene" >&2; cat "$tmp/log" >&2; exit 1 ;; esac
+    echo "$tag $(cat "$tmp/phase") ${1#median_ms=} ${3#median_rss_kb=}" >>"$tmp/res"
+}
+
+# med TAG COL: median of column COL over the lines of TAG.
+med() {
+    awk -v t="$1" -v c="$2" '$1 == t { v[n++] = $c } END {
+        for (i = 0; i < n; i++) for (j = i + 1; j < n; j++) if (v[j] < v[i]) { x = v[i]; v[i] = v[j]; v[j] = x }
+        print (n % 2) ? v[int(n / 2)] : (v[n / 2 - 1] + v[n / 2]) / 2 }' "$tmp/res"
+}
+# medc TAG: median of parse + build + trace.
+medc() {
+    awk -v t="$1" '$1 == t { v[n++] = $2 + $3 + $4 } END {
+        for (i = 0; i < n; i++) for (j = i + 1; j < n; j++) if (v[j] < v[i]) { x = v[i]; v[i] = v[j]; v[j] = x }
+        print (n % 2) ? v[int(n / 2)] : (v[n / 2 - 1] + v[n / 2]) / 2 }' "$tmp/res"
+}
+
+# bench NAME SCENE RUNS SWITCHES...
+bench() {
+    name=$1 scene=$2 runs=$3
+    shift 3
+    if [ -n "$SCENES" ]; then
+        case " $SCENES " in *" $name "*) ;; *) return 0 ;; esac
+    fi
+    [ -n "$RUNS" ] && runs=$RUNS
+    : >"$tmp/res"
+    i=0
+    while [ $i -lt "$runs" ]; do
+        one povtrace "$scene" pt "$@"
+        one povray "$scene" pov "$@"
+        i=$((i + 1))
+    done
+    awk -v s="$name" -v n="$runs" \
+        -v pp="$(med pov 2)" -v pb="$(med pov 3)" -v pt="$(med pov 4)" -v pc="$(medc pov)" \
+        -v pw="$(med pov 5)" -v pr="$(med pov 6)" \
+        -v tp="$(med pt 2)" -v tb="$(med pt 3)" -v tt="$(med pt 4)" -v tc="$(medc pt)" \
+        -v tw="$(med pt 5)" -v tr="$(med pt 6)" 'function r(a, b) { return b > 0 ? a / b : 0 }
+        BEGIN {
+        printf "%-22s %7.3f %6.3f %7.3f %7.3f %7.3f %7.1f | %7.3f %6.3f %7.3f %7.3f %7.3f %7.1f | %6.2f %6.2f %6.2f %6.2f %2d\n",
+            s, pp, pb, pt, pc, pw / 1000, pr / 1024, tp, tb, tt, tc, tw / 1000, tr / 1024,
+            r(pt, tt), r(pc, tc), r(pw, tw), r(pr, tr), n }' | tee -a "$tmp/table"
+}
+
+hdr() {
+    printf '%-22s %-46s | %-46s | %-27s\n' "" "POV-Ray 3.7 (median s, MiB)" "povtrace (median s, MiB)" "ratio povray/povtrace"
+    printf '%-22s %7s %6s %7s %7s %7s %7s | %7s %6s %7s %7s %7s %7s | %6s %6s %6s %6s %2s\n' scene \
+        parse bound trace compute wall rss parse prep trace compute wall rss trace comp wall rss n
+}
+
+: >"$tmp/table"
+{
+echo "run.sh: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores shared with other jobs (load $(cut -d' ' -f1-3 /proc/loadavg)): medians, noisy"
+hdr
+for f in "$src"/scenes/*.pov; do
+    name=$(basename "$f" .pov)
+    extra=""
+    [ -f "$src/scenes/$name.switches" ] && extra=$(grep -v '^#' "$src/scenes/$name.switches" | tr '\n' ' ')
+    # shellcheck disable=SC2086
+    bench "$name" "$f" 5 $base $extra
+done
+bench showcase_640 "$src/scenes/showcase.pov" 5 +W640 +H480 -D -J +FN8 +Q9 -UA +A0.3 +R3
+bench glass_deep "$src/bench/scenes/glass_deep.pov" 5 $base
+bench spheres_100k "$src/bench/scenes/parse_spheres.pov" 3 $base
+bench spheres_1m "$src/bench/scenes/parse_spheres_1m.pov" 3 $base
+echo "compute = parse + bounding/prepare + trace as each program reports it; wall and rss: whole process."
+echo "goals: compute >= 3x on every conformance scene; spheres_1m wall >= 10x and rss >= 6x."
+} | tee "$out/bench.txt"
+
+# The chart: compute, wall and rss ratios per scene, log scale, goal lines.
+if ! command -v gnuplot >/dev/null 2>&1; then
+    apt-get install -y gnuplot-nox >/dev/null 2>&1 || sudo -n apt-get install -y gnuplot-nox >/dev/null 2>&1 || true
+fi
+if command -v gnuplot >/dev/null 2>&1 && [ -s "$tmp/table" ]; then
+    awk '{ print $1, $(NF-3), $(NF-2), $(NF-1) }' "$tmp/table" >"$tmp/ratios.dat"
+    n=$(wc -l <"$tmp/ratios.dat")
+    gnuplot <<EOF
+set terminal pngcairo size $((300 + n * 28)),600 noenhanced font ",9"
+set output "$out/ratios.png"
+set title "povtrace vs POV-Ray 3.7: ratio povray/povtrace (medians; >1 = povtrace faster/smaller)"
+set style data histograms
+set style histogram clustered gap 1
+set style fill solid 0.8 border -1
+set logscale y
+set yrange [0.1:100]
+set grid ytics
+set xtics rotate by -60 scale 0
+set key top left
+plot "$tmp/ratios.dat" using 2:xtic(1) title "compute (parse+build+trace)", \
+     "" using 3 title "wall", "" using 4 title "peak RSS", \
+     3 with lines lw 2 dt 2 lc rgb "black" title "goal 3x compute", \
+     1 with lines lw 1 lc rgb "grey" notitle
+EOF
+    echo "chart: $out/ratios.png"
+fi
