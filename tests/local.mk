@@ -7,3 +7,4 @@ include $(srcdir)/tests/conformance/local.mk
 include $(srcdir)/tests/cgal/local.mk
 include $(srcdir)/tests/prims.mk
 include $(srcdir)/tests/csg.mk
+include $(srcdir)/tests/patch.mk

@@ -60,7 +60,10 @@
     K(TANH, "tanh") K(ASINH, "asinh") K(ACOSH, "acosh") K(ATANH, "atanh") \
     K(CAUSTICS, "caustics") K(DISPERSION, "dispersion") \
     K(DISPERSION_SAMPLES, "dispersion_samples") K(FADE_COLOR, "fade_color") \
-    K(FADE_COLOUR, "fade_colour")
+    K(FADE_COLOUR, "fade_colour") \
+    /* bicubic_patch (issue 5) */ \
+    K(BICUBIC_PATCH, "bicubic_patch") K(FLATNESS, "flatness") K(TYPE, "type") \
+    K(U_STEPS, "u_steps") K(V_STEPS, "v_steps")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -78,7 +81,7 @@
  * not supported yet" instead of a confusing syntax error. */
 #define PT_UNSUPPORTED(X) \
     X("adaptive") X("agate") X("aperture") X("area_illumination") \
-    X("average") X("bicubic_patch") X("blob") X("blur_samples") \
+    X("average") X("blob") X("blur_samples") \
     X("boxed") X("bozo") X("brick") X("bump_map") X("bumps") \
     X("circular") X("color_map") \
     X("colour_map") X("confidence") X("crackle") \
