@@ -43,7 +43,7 @@ static double time_queries(const Bvh *b, const Ray *rays)
 {
     double t[RUNS];
     for (int k = 0; k < RUNS; k++) {
-        unsigned long long tests = 0;
+        BvhCounts tests = {0};
         long hits = 0;
         double t0 = now();
         for (int i = 0; i < RAYS; i++) {

@@ -149,7 +149,7 @@ int main(int argc, char **argv)
             return 2;
         double u1 = now();
         phits = 0;
-        unsigned long long tests = 0;
+        BvhCounts tests = {0};
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++) {
                 float o[3], d[3];

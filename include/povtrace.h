@@ -93,10 +93,19 @@ typedef struct PtOptions {
 
 typedef struct PtScene PtScene;   /* opaque: a parsed, ready-to-render scene */
 
+/* Most object kinds counted separately in PtStats.kinds. */
+#define PT_STATS_KINDS 24
+
 /* Render statistics, filled by pt_render(). */
 typedef struct PtStats {
     unsigned long long rays, shadow_rays, samples, intersection_tests;
     double parse_seconds, prepare_seconds, trace_seconds;
+    /* Intersection tests of top-level objects by kind (its class name:
+     * "sphere", "union"...), and how many found a hit in the interval. */
+    struct { const char *name; unsigned long long tests, hits; } kinds[PT_STATS_KINDS];
+    int n_kinds;
+    unsigned long long bbox_tests;        /* BVH node box tests */
+    unsigned long long shadow_cache_hits; /* feelers settled by the last blocker */
 } PtStats;
 
 void pt_options_default(PtOptions *opt);

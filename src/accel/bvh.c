@@ -51,8 +51,10 @@ static RayPre ray_pre(const Ray *r)
  * 0 * inf (origin on a slab plane of a ray parallel to it) is NaN; the
  * comparisons below are false for NaN, so such a slab does not narrow the
  * interval: the test errs on the side of a hit, never a miss. */
-static inline bool slab_hit(const BvhNode *n, const RayPre *p, double t0, double t1)
+static inline bool slab_hit(const BvhNode *n, const RayPre *p, double t0, double t1,
+                            BvhCounts *c)
 {
+    c->box_tests++;
     for (int a = 0; a < 3; a++) {
         double tn = ((double)n->b[p->neg[a]][a] - p->o[a]) * p->inv[a];
         double tf = ((double)n->b[1 - p->neg[a]][a] - p->o[a]) * p->inv[a];
@@ -73,8 +75,26 @@ typedef struct Nearest {
     bool found;
     Hit *out;
     HitList hl;
-    unsigned long long *tests;
+    BvhCounts *counts;
 } Nearest;
+
+void bvh_count(BvhCounts *c, const Object *o, int hits)
+{
+    c->tests++;
+    int k = 0;
+    while (k < c->n_kinds && c->cls[k] != o->cls)
+        k++;
+    if (k == c->n_kinds) {
+        if (k < BVH_KINDS) {
+            c->cls[k] = o->cls;
+            c->n_kinds++;
+        } else {
+            k = BVH_KINDS - 1;
+        }
+    }
+    c->kind_tests[k]++;
+    c->kind_hits[k] += hits > 0;
+}
 
 /* Intersect one object, keeping its hits that beat the current best (a
  * tie goes to the lower scene index). */
@@ -83,12 +103,13 @@ static void near_try(Nearest *s, const Object *o, uint32_t order)
     if (o->flags & s->skip)
         return;
     s->hl.n = 0;
-    (*s->tests)++;
     /* Just above `best`, so hits at exactly `best` are reported (the tie
      * rule): best > 0 is normal, and best * (1 + 2^-52) rounds up to a
      * larger double (nextafter without the library call). */
     double lim = s->best < DBL_MAX ? s->best * (1.0 + DBL_EPSILON) : INFINITY;
-    if (object_intersect(o, s->r, s->tmin, lim, &s->hl) == 0)
+    int nh = object_intersect(o, s->r, s->tmin, lim, &s->hl);
+    bvh_count(s->counts, o, nh);
+    if (nh == 0)
         return;
     for (int k = 0; k < s->hl.n; k++) {
         double t = s->hl.hits[k].t;
@@ -102,11 +123,11 @@ static void near_try(Nearest *s, const Object *o, uint32_t order)
 }
 
 bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
-                 Hit *out, unsigned long long *tests)
+                 Hit *out, BvhCounts *counts)
 {
     Hit buf[16];
     Nearest s = {.r = r, .tmin = tmin, .best = tmax, .skip = skip_flags, .out = out,
-                 .tests = tests};
+                 .counts = counts};
     hitlist_init(&s.hl, buf, 16);
     for (int i = 0; i < b->n_unbounded; i++)
         near_try(&s, b->unbounded[i], b->unb_order[i]);
@@ -117,7 +138,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
         RayPre p = ray_pre(r);
         uint32_t stack[BVH_STACK];
         int sp = 0;
-        if (slab_hit(&b->nodes[0], &p, tmin, s.best))
+        if (slab_hit(&b->nodes[0], &p, tmin, s.best, counts))
             stack[sp++] = 0;
         /* Every node on the stack met the ray when pushed; it is tested
          * again when popped only against the (maybe shorter) best t. */
@@ -135,7 +156,8 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
                 int nf = p.neg[n->axis];
                 const BvhNode *cn = &b->nodes[n->first + (uint32_t)nf];
                 const BvhNode *cf = &b->nodes[n->first + (uint32_t)(1 - nf)];
-                bool hn = slab_hit(cn, &p, tmin, s.best), hf = slab_hit(cf, &p, tmin, s.best);
+                bool hn = slab_hit(cn, &p, tmin, s.best, counts),
+                     hf = slab_hit(cf, &p, tmin, s.best, counts);
                 if (hn && hf)
                     stack[sp++] = n->first + (uint32_t)(1 - nf);
                 if (hn)
@@ -145,7 +167,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
                 else
                     break;
             }
-            while (sp > 0 && !slab_hit(&b->nodes[stack[sp - 1]], &p, tmin, s.best))
+            while (sp > 0 && !slab_hit(&b->nodes[stack[sp - 1]], &p, tmin, s.best, counts))
                 sp--;
         }
     }
@@ -154,7 +176,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
 }
 
 bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
-                 BvhVisit visit, void *ctx)
+                 BvhVisit visit, void *ctx, BvhCounts *counts)
 {
     for (int i = 0; i < b->n_unbounded; i++)
         if (!(b->unbounded[i]->flags & skip_flags) && visit(ctx, b->unbounded[i]))
@@ -173,7 +195,7 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     stack[sp++] = 0;
     while (sp > 0) {
         const BvhNode *n = &b->nodes[stack[--sp]];
-        if (!slab_hit(n, &p, tmin, tmax))
+        if (!slab_hit(n, &p, tmin, tmax, counts))
             continue;
         if (n->count) {
             for (uint32_t i = n->first; i < n->first + n->count; i++)

@@ -56,11 +56,26 @@ typedef enum BvhMode { BVH_AUTO, BVH_FORCE_LIST, BVH_FORCE_TREE } BvhMode;
 bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode);
 void bvh_free(Bvh *b);
 
+/* Most object kinds counted separately (more share the last slot). */
+#define BVH_KINDS 24
+
+/* Query counters, one set per thread: object intersection calls in all
+ * and by class (with how many found a hit), and node box tests. */
+typedef struct BvhCounts {
+    unsigned long long tests, box_tests;
+    const ObjectClass *cls[BVH_KINDS];
+    unsigned long long kind_tests[BVH_KINDS], kind_hits[BVH_KINDS];
+    int n_kinds;
+} BvhCounts;
+
+/* Count one intersection call of o that found `hits` hits. */
+void bvh_count(BvhCounts *c, const Object *o, int hits);
+
 /* Nearest hit with t in (tmin, tmax) among objects with none of skip_flags;
  * ties in t go to the object earliest in the scene, as the plain list
- * gives them.  *tests counts object intersection calls. */
+ * gives them. */
 bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
-                 Hit *out, unsigned long long *tests);
+                 Hit *out, BvhCounts *counts);
 
 /* Any-hit traversal: calls visit(ctx, o) for every object with none of
  * skip_flags whose box the segment (tmin, tmax) of r meets (and every
@@ -68,7 +83,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
  * Returns true if a visit stopped it. */
 typedef bool (*BvhVisit)(void *ctx, const Object *o);
 bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
-                 BvhVisit visit, void *ctx);
+                 BvhVisit visit, void *ctx, BvhCounts *counts);
 
 /* Bytes held by the built structure (nodes and prim arrays). */
 size_t bvh_bytes(const Bvh *b);

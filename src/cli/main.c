@@ -72,12 +72,27 @@ static void print_stats(const PtOptions *o, const PtStats *s,
             "Rays             %llu\n"
             "Shadow rays      %llu\n"
             "Samples          %llu\n"
-            "Intersection tests %llu\n"
+            "Intersection tests %llu\n",
+            o->width, o->height, out ? out : "(none)", s->rays,
+            s->shadow_rays, s->samples, s->intersection_tests);
+    /* Per kind, as POV-Ray's "Ray->Shape Intersection" table. */
+    fprintf(stderr, "%-24s %16s %16s %11s\n", "Ray->Shape Intersection", "Tests",
+            "Succeeded", "Percentage");
+    for (int k = 0; k < s->n_kinds; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "%s", s->kinds[k].name);
+        if (name[0] >= 'a' && name[0] <= 'z')
+            name[0] = (char)(name[0] - 'a' + 'A');
+        fprintf(stderr, "%-24s %16llu %16llu %11.2f\n", name, s->kinds[k].tests,
+                s->kinds[k].hits,
+                s->kinds[k].tests ? 100.0 * s->kinds[k].hits / s->kinds[k].tests : 0.0);
+    }
+    fprintf(stderr, "%-24s %16llu\n", "Bounding Box", s->bbox_tests);
+    fprintf(stderr, "Shadow Cache Hits %llu\n", s->shadow_cache_hits);
+    fprintf(stderr,
             "Parse Time       %.3f s\n"
             "Prepare Time     %.3f s\n"
             "Trace Time       %.3f s\n",
-            o->width, o->height, out ? out : "(none)", s->rays,
-            s->shadow_rays, s->samples, s->intersection_tests,
             s->parse_seconds, s->prepare_seconds, s->trace_seconds);
 }
 

@@ -128,6 +128,24 @@ static void free_workers(Worker *wk)
         pt_free(((void **)wk)[-1]);
 }
 
+/* Add one thread's counts for a kind to the stats (kinds by name, in
+ * order of first appearance; more than PT_STATS_KINDS share the last). */
+static void stats_add_kind(PtStats *st, const char *name, unsigned long long tests,
+                           unsigned long long hits)
+{
+    int k = 0;
+    while (k < st->n_kinds && strcmp(st->kinds[k].name, name) != 0)
+        k++;
+    if (k == st->n_kinds) {
+        if (k == PT_STATS_KINDS)
+            k--;
+        else
+            st->kinds[st->n_kinds++].name = name;
+    }
+    st->kinds[k].tests += tests;
+    st->kinds[k].hits += hits;
+}
+
 static int thread_count(const PtOptions *opt, int rows)
 {
     int n = opt->threads;
@@ -325,7 +343,12 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
             stats->rays += wk[i].cnt.rays;
             stats->shadow_rays += wk[i].cnt.shadow_rays;
             stats->samples += wk[i].cnt.samples;
-            stats->intersection_tests += wk[i].cnt.tests;
+            const BvhCounts *bc = &wk[i].cnt.bvh;
+            stats->intersection_tests += bc->tests;
+            stats->bbox_tests += bc->box_tests;
+            stats->shadow_cache_hits += wk[i].cnt.shadow_cache_hits;
+            for (int k = 0; k < bc->n_kinds; k++)
+                stats_add_kind(stats, bc->cls[k]->name, bc->kind_tests[k], bc->kind_hits[k]);
         }
         stats->parse_seconds = ps->parse_seconds;
         stats->prepare_seconds = t1 - t0;

@@ -23,10 +23,18 @@
  * objects); deeper nesting is treated as the innermost tracked medium. */
 #define RENDER_MAX_MEDIA 16
 
-/* Per-thread counters, summed into PtStats at the end.  Each thread's
- * copy sits on its own cache lines (see Worker in render.c). */
+/* Lights with a shadow cache (the first ones of the scene). */
+#define RENDER_SHADOW_CACHE 8
+
+/* Per-thread counters, summed into PtStats at the end, and per-thread
+ * caches.  Each thread's copy sits on its own cache lines (see Worker in
+ * render.c).  shadow_last[i] is the object that last blocked light i
+ * completely: the next feeler tests it first (neighbouring points are
+ * usually shadowed by the same object, as POV-Ray's shadow cache finds). */
 typedef struct RenderCounters {
-    unsigned long long rays, shadow_rays, samples, tests;
+    unsigned long long rays, shadow_rays, samples, shadow_cache_hits;
+    BvhCounts bvh; /* intersection tests, by kind, and box tests */
+    const Object *shadow_last[RENDER_SHADOW_CACHE];
 } RenderCounters;
 
 /* The interiors a ray is travelling in, the current one last. */

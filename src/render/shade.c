@@ -92,7 +92,8 @@ typedef struct Feeler {
     double tmin, tmax;
     Rgb lc;
     HitList hl;
-    unsigned long long *tests;
+    BvhCounts *counts;
+    const Object **blocker; /* the light's shadow cache slot, or NULL */
 } Feeler;
 
 /* BVH visitor: filter the light by every crossing of object o; true (stop)
@@ -101,13 +102,17 @@ static bool feeler_visit(void *vf, const Object *o)
 {
     Feeler *f = vf;
     f->hl.n = 0;
-    (*f->tests)++;
-    object_intersect(o, f->r, f->tmin, f->tmax, &f->hl);
+    bvh_count(f->counts, o, object_intersect(o, f->r, f->tmin, f->tmax, &f->hl));
     for (int k = 0; k < f->hl.n; k++) {
+        /* A CSG's hit carries its leaf, which may be no_shadow itself. */
+        if (f->hl.hits[k].obj->flags & OBJ_NO_SHADOW)
+            continue;
         Vec3 q = v3_madd(f->r->o, f->r->d, f->hl.hits[k].t);
         Colour c = render_pigment_at(f->hl.hits[k].obj, q);
         if (c.f == 0.0 && c.t == 0.0) {
             f->lc = rgb(0, 0, 0);
+            if (f->blocker)
+                *f->blocker = o;
             return true;
         }
         f->lc = rgb_mul(f->lc, rgb(c.f * c.r + c.t, c.f * c.g + c.t, c.f * c.b + c.t));
@@ -142,9 +147,28 @@ Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light
     Ray r = {p, ldir};
     Hit buf[16];
     Feeler f = {.r = &r, .tmin = tmin, .tmax = isfinite(ldist) ? ldist : DBL_MAX, .lc = lc,
-                .tests = &cnt->tests};
+                .counts = &cnt->bvh};
     hitlist_init(&f.hl, buf, 16);
-    bvh_segment(&ctx->bvh, &r, f.tmin, f.tmax, OBJ_NO_SHADOW, feeler_visit, &f);
+    ptrdiff_t li = l - ctx->scene->lights;
+    if (li >= 0 && li < RENDER_SHADOW_CACHE) {
+        /* An opaque crossing of the cached blocker settles it: the product
+         * over all crossings is then 0 whatever the others are, so the
+         * cache changes only the time, never the result. */
+        f.blocker = &cnt->shadow_last[li];
+        const Object *o = *f.blocker;
+        if (o && !(o->flags & OBJ_NO_SHADOW)) {
+            Feeler probe = f;
+            if (feeler_visit(&probe, o) && probe.lc.r == 0.0 && probe.lc.g == 0.0 &&
+                probe.lc.b == 0.0 && *f.blocker == o) {
+                cnt->shadow_cache_hits++;
+                f.hl = probe.hl;
+                hitlist_free(&f.hl);
+                return rgb(0, 0, 0);
+            }
+            f.hl = probe.hl;
+        }
+    }
+    bvh_segment(&ctx->bvh, &r, f.tmin, f.tmax, OBJ_NO_SHADOW, feeler_visit, &f, &cnt->bvh);
     hitlist_free(&f.hl);
     return f.lc;
 }

@@ -20,7 +20,7 @@
 bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                     unsigned skip_flags, Hit *out)
 {
-    return bvh_nearest(&ctx->bvh, r, tmin, DBL_MAX, skip_flags, out, &cnt->tests);
+    return bvh_nearest(&ctx->bvh, r, tmin, DBL_MAX, skip_flags, out, &cnt->bvh);
 }
 
 /* POV-Ray's grey intensity.  A transmitted ray is traced only if both the

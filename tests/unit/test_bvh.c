@@ -163,7 +163,7 @@ static void compare(const char *name, Object **objs, int n, int nrays, double sp
         }
         double tmin = 1e-9;
         Hit h1, h2;
-        unsigned long long tests = 0;
+        BvhCounts tests = {0};
         bool f1 = bvh_nearest(&tree, &r, tmin, DBL_MAX, 0, &h1, &tests);
         bool f2 = bvh_nearest(&list, &r, tmin, DBL_MAX, 0, &h2, &tests);
         hits += f2;
@@ -173,13 +173,13 @@ static void compare(const char *name, Object **objs, int n, int nrays, double sp
         memset(c1, 0, (size_t)n + 1);
         memset(c2, 0, (size_t)n + 1);
         Seen s1 = {&r, tmin, tmax, c1, objs, n, false}, s2 = {&r, tmin, tmax, c2, objs, n, false};
-        bvh_segment(&tree, &r, tmin, tmax, 0, seen_visit, &s1);
-        bvh_segment(&list, &r, tmin, tmax, 0, seen_visit, &s2);
+        bvh_segment(&tree, &r, tmin, tmax, 0, seen_visit, &s1, &tests);
+        bvh_segment(&list, &r, tmin, tmax, 0, seen_visit, &s2, &tests);
         if (memcmp(c1, c2, (size_t)n + 1) != 0)
             bad_any++;
         s1.stop_at_first = s2.stop_at_first = true;
-        bool a1 = bvh_segment(&tree, &r, tmin, tmax, 0, seen_visit, &s1);
-        bool a2 = bvh_segment(&list, &r, tmin, tmax, 0, seen_visit, &s2);
+        bool a1 = bvh_segment(&tree, &r, tmin, tmax, 0, seen_visit, &s1, &tests);
+        bool a2 = bvh_segment(&list, &r, tmin, tmax, 0, seen_visit, &s2, &tests);
         if (a1 != a2)
             bad_stop++;
     }
@@ -234,7 +234,7 @@ static void degenerate_scenes(void)
     check(bvh_build(&b, objs, 300, 1, BVH_AUTO), "build identical spheres");
     Ray r = {v3(1, 2, -10), v3(0, 0, 1)};
     Hit h;
-    unsigned long long t = 0;
+    BvhCounts t = {0};
     check(bvh_nearest(&b, &r, 0, DBL_MAX, 0, &h, &t) && h.obj == objs[0],
           "a tie in t goes to the first object in the scene");
     bvh_free(&b);
@@ -256,7 +256,7 @@ static void small_scenes(void)
     Object *objs[4];
     Bvh b;
     Hit h;
-    unsigned long long t = 0;
+    BvhCounts t = {0};
     check(bvh_build(&b, objs, 0, 1, BVH_AUTO), "0 objects builds");
     Ray r = {v3(0, 0, -5), v3(0, 0, 1)};
     check(!bvh_nearest(&b, &r, 0, DBL_MAX, 0, &h, &t), "0 objects: no hit");
