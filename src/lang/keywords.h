@@ -63,7 +63,13 @@
     K(FADE_COLOUR, "fade_colour") \
     /* bicubic_patch (issue 5) */ \
     K(BICUBIC_PATCH, "bicubic_patch") K(FLATNESS, "flatness") K(TYPE, "type") \
-    K(U_STEPS, "u_steps") K(V_STEPS, "v_steps")
+    K(U_STEPS, "u_steps") K(V_STEPS, "v_steps") \
+    /* mesh and mesh2 (issue 5) */ \
+    K(MESH, "mesh") K(MESH2, "mesh2") K(INSIDE_VECTOR, "inside_vector") \
+    K(HIERARCHY, "hierarchy") K(VERTEX_VECTORS, "vertex_vectors") \
+    K(NORMAL_VECTORS, "normal_vectors") K(UV_VECTORS, "uv_vectors") \
+    K(TEXTURE_LIST, "texture_list") K(FACE_INDICES, "face_indices") \
+    K(NORMAL_INDICES, "normal_indices") K(UV_INDICES, "uv_indices")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -94,7 +100,7 @@
     X("julia_fractal") X("lambda") X("lathe") X("lemon") X("leopard") \
     X("looks_like") X("mandel") X("marble") X("material") X("material_map") \
     X("media") X("media_attenuation") X("media_interaction") \
-    X("mesh") X("mesh2") X("normal") X("normal_map") X("octaves") X("omega") \
+    X("normal") X("normal_map") X("octaves") X("omega") \
     X("omnimax") X("onion") X("orient") X("ovus") X("panoramic") \
     X("parametric") X("photons") X("pigment_map") X("planar") X("poly") \
     X("prism") X("projected_through") X("quadric") X("quartic") \

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "lang/lang.h"
+#include "lang/mesh.h"
 #include "lang/patch.h"
 #include "lang/shapes.h"
 
@@ -13,7 +14,7 @@ bool obj_starts(Parser *P)
 {
     int k = P->tok.kind;
     return k == TOK_SPHERE || k == TOK_PLANE || k == TOK_BOX || k == TOK_OBJECT ||
-           shape_starts(k) || patch_starts(k);
+           shape_starts(k) || patch_starts(k) || mesh_starts(k);
 }
 
 Object *obj_copy(Parser *P, const Object *o, const Token *where)
@@ -175,9 +176,10 @@ Object *obj_parse(Parser *P)
                        lang_describe(&P->tok, b, sizeof b));
         }
         break;
-    default: /* the primitives and CSG of shapes.c, bicubic_patch (patch.c) */
-        o = patch_starts(kw.kind) ? patch_parse_args(P, kw.kind, &kw)
-                                  : shape_parse_args(P, kw.kind, &kw);
+    default: /* shapes.c's primitives and CSG, patch.c, mesh.c */
+        o = patch_starts(kw.kind)  ? patch_parse_args(P, kw.kind, &kw)
+            : mesh_starts(kw.kind) ? mesh_parse_args(P, kw.kind, &kw)
+                                   : shape_parse_args(P, kw.kind, &kw);
         break;
     }
     parse_modifiers(P, &o, what, &open);

@@ -1,0 +1,278 @@
+/* mesh.c — lang stage: the items of mesh and mesh2.
+ *
+ * MESH  = mesh '{' { MESH_TRIANGLE } [inside_vector VECTOR] [hierarchy [BOOL]]
+ *         { MODIFIER } '}'
+ * MESH_TRIANGLE = triangle '{' V ',' V ',' V [uv_vectors V2 ',' V2 ',' V2]
+ *                 [TEXTURE] '}'
+ *               | smooth_triangle '{' V ',' N ',' V ',' N ',' V ',' N
+ *                 [uv_vectors ...] [TEXTURE] '}'
+ * MESH2 = mesh2 '{' vertex_vectors '{' COUNT { ',' V } '}'
+ *         [normal_vectors '{' COUNT { ',' V } '}']
+ *         [uv_vectors '{' COUNT { ',' V2 } '}']
+ *         [texture_list '{' COUNT { TEXTURE } '}']
+ *         face_indices '{' COUNT { ',' <i,j,k> [',' T [',' T ',' T]] } '}'
+ *         [normal_indices '{' COUNT { ',' <i,j,k> } '}']
+ *         [uv_indices '{' COUNT { ',' <i,j,k> } '}']
+ *         [inside_vector VECTOR] { MODIFIER } '}'
+ * Without normal_indices a mesh2 with as many normals as vertices uses the
+ * vertex indices for the normals (POV-Ray's rule).  Not used yet (parsed
+ * and checked only): uv vectors and indices, per-triangle textures (every
+ * triangle takes the mesh's texture), hierarchy (the BVH is always built). */
+#include "lang/mesh.h"
+
+#include "shapes/mesh.h"
+#include <string.h>
+
+bool mesh_starts(int k) { return k == TOK_MESH || k == TOK_MESH2; }
+
+/* A growable array in the parser's temporary arena (freed with it, also
+ * when an error unwinds), moved into the scene arena at the end. */
+typedef struct Grow {
+    void *p;
+    size_t n, cap, elem;
+} Grow;
+
+static void *grow_push(Parser *P, Grow *g)
+{
+    if (g->n == g->cap) {
+        size_t cap = g->cap ? 2 * g->cap : 256;
+        void *np = lang_tmp_alloc(P, cap * g->elem);
+        if (g->n)
+            memcpy(np, g->p, g->n * g->elem);
+        g->p = np;
+        g->cap = cap;
+    }
+    return (char *)g->p + g->elem * g->n++;
+}
+
+/* Copy into the scene arena. */
+static void *grow_finish(Parser *P, Grow *g)
+{
+    void *a = arena_alloc(&P->scene->arena, g->n ? g->n * g->elem : 1);
+    if (a && g->n)
+        memcpy(a, g->p, g->n * g->elem);
+    if (!a)
+        lang_nomem(P);
+    return a;
+}
+
+static void skip_uv_vectors(Parser *P)
+{
+    for (int k = 0; k < 3; k++) {
+        if (k)
+            lang_expect(P, ',');
+        (void)expr_vector(P);
+    }
+}
+
+/* A triangle of a mesh: flat (n = 0) or smooth. */
+static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, bool smooth)
+{
+    Token open = P->tok;
+    lang_expect(P, '{');
+    Vec3 p[3], n[3];
+    for (int k = 0; k < 3; k++) {
+        if (k)
+            lang_expect(P, ',');
+        p[k] = expr_vector(P);
+        if (smooth) {
+            lang_expect(P, ',');
+            n[k] = expr_vector(P);
+        }
+    }
+    if (lang_accept(P, TOK_UV_VECTORS))
+        skip_uv_vectors(P);
+    if (lang_test(P, TOK_TEXTURE))
+        (void)tex_parse_texture(P); /* per-triangle textures: not used yet */
+    lang_expect_close(P, '}', smooth ? "smooth_triangle" : "triangle", &open);
+    MeshTri *t = grow_push(P, gt);
+    int base = (int)gv->n;
+    /* A zero normal falls back to the face normal (as smooth_triangle). */
+    Vec3 face = v3_cross(v3_sub(p[1], p[0]), v3_sub(p[2], p[0]));
+    for (int k = 0; k < 3; k++) {
+        *(Vec3 *)grow_push(P, gv) = p[k];
+        t->v[k] = base + k;
+        if (smooth) {
+            Vec3 u = v3_len(n[k]) > 0.0 ? v3_norm(n[k]) : v3_norm(face);
+            t->n[k] = (int32_t)gn->n;
+            *(Vec3 *)grow_push(P, gn) = u;
+        } else {
+            t->n[k] = -1;
+        }
+    }
+    t->tex = -1;
+}
+
+static Object *parse_mesh(Parser *P, Mesh **mp)
+{
+    Grow gv = {NULL, 0, 0, sizeof(Vec3)}, gn = {NULL, 0, 0, sizeof(Vec3)},
+         gt = {NULL, 0, 0, sizeof(MeshTri)};
+    while (lang_test(P, TOK_TRIANGLE) || lang_test(P, TOK_SMOOTH_TRIANGLE)) {
+        bool smooth = lang_test(P, TOK_SMOOTH_TRIANGLE);
+        lang_advance(P);
+        mesh_triangle(P, &gv, &gn, &gt, smooth);
+    }
+    int nv = (int)gv.n, nn = (int)gn.n, nt = (int)gt.n;
+    Vec3 *v = grow_finish(P, &gv);
+    Vec3 *n = grow_finish(P, &gn);
+    MeshTri *t = grow_finish(P, &gt);
+    Object *o = mesh_new(&P->scene->arena, v, nv, n, nn, t, nt, NULL, 0);
+    if (!o)
+        lang_nomem(P);
+    *mp = (Mesh *)o;
+    return o;
+}
+
+/* '{' COUNT then COUNT entries read by `each`, separated by optional commas. */
+static int block_count(Parser *P, const char *what)
+{
+    lang_expect(P, '{');
+    Token at = P->tok;
+    double c = expr_float(P);
+    if (c < 0 || c > 1e9)
+        lang_error_at(P, &at, PT_ERR_PARSE, "bad %s count", what);
+    return (int)c;
+}
+
+static Vec3 *vector_block(Parser *P, const char *what, int *count)
+{
+    Token open = P->tok;
+    int c = block_count(P, what);
+    Vec3 *v = arena_alloc(&P->scene->arena, (size_t)(c ? c : 1) * sizeof *v);
+    if (!v)
+        lang_nomem(P);
+    for (int i = 0; i < c; i++) {
+        lang_accept(P, ',');
+        v[i] = expr_vector(P);
+    }
+    lang_expect_close(P, '}', what, &open);
+    *count = c;
+    return v;
+}
+
+static int32_t check_index(Parser *P, const Token *at, double x, int n, const char *what)
+{
+    if (x < 0 || x >= n || x != (double)(int32_t)x)
+        lang_error_at(P, at, PT_ERR_PARSE, "%s index %g out of range (0 to %d)", what, x, n - 1);
+    return (int32_t)x;
+}
+
+static Object *parse_mesh2(Parser *P, Mesh **mp)
+{
+    Arena *a = &P->scene->arena;
+    int nv = 0, nn = 0, nuv = 0, ntex = 0, nt = 0;
+    Vec3 *v = NULL, *n = NULL;
+    MeshTri *t = NULL;
+    if (!lang_test(P, TOK_VERTEX_VECTORS))
+        lang_error(P, "mesh2 needs vertex_vectors");
+    lang_advance(P);
+    v = vector_block(P, "vertex_vectors", &nv);
+    if (lang_accept(P, TOK_NORMAL_VECTORS)) {
+        n = vector_block(P, "normal_vectors", &nn);
+        for (int i = 0; i < nn; i++)
+            n[i] = v3_len(n[i]) > 0.0 ? v3_norm(n[i]) : n[i];
+    }
+    if (lang_accept(P, TOK_UV_VECTORS))
+        (void)vector_block(P, "uv_vectors", &nuv);
+    if (lang_accept(P, TOK_TEXTURE_LIST)) {
+        Token open = P->tok;
+        ntex = block_count(P, "texture_list");
+        for (int i = 0; i < ntex; i++) {
+            lang_accept(P, ',');
+            (void)tex_parse_texture(P);
+        }
+        lang_expect_close(P, '}', "texture_list", &open);
+    }
+    if (!lang_accept(P, TOK_FACE_INDICES))
+        lang_error(P, "mesh2 needs face_indices");
+    {
+        Token open = P->tok;
+        nt = block_count(P, "face_indices");
+        t = arena_alloc(a, (size_t)(nt ? nt : 1) * sizeof *t);
+        if (!t)
+            lang_nomem(P);
+        for (int i = 0; i < nt; i++) {
+            lang_accept(P, ',');
+            Token at = P->tok;
+            Vec3 f = expr_vector(P);
+            t[i].v[0] = check_index(P, &at, f.x, nv, "vertex");
+            t[i].v[1] = check_index(P, &at, f.y, nv, "vertex");
+            t[i].v[2] = check_index(P, &at, f.z, nv, "vertex");
+            t[i].n[0] = t[i].n[1] = t[i].n[2] = -1;
+            t[i].tex = -1;
+            for (int k = 0; k < 3 && lang_test(P, ','); k++) {
+                lang_advance(P);
+                if (lang_test(P, '<') || lang_test(P, '}'))
+                    break; /* the comma separated faces */
+                Token tt = P->tok;
+                double ti = expr_float(P);
+                t[i].tex = check_index(P, &tt, ti, ntex, "texture");
+            }
+        }
+        lang_expect_close(P, '}', "face_indices", &open);
+    }
+    bool have_ni = false;
+    if (lang_accept(P, TOK_NORMAL_INDICES)) {
+        Token open = P->tok;
+        int c = block_count(P, "normal_indices");
+        if (c != nt)
+            lang_error_at(P, &open, PT_ERR_PARSE,
+                          "normal_indices has %d entries, face_indices %d", c, nt);
+        for (int i = 0; i < c; i++) {
+            lang_accept(P, ',');
+            Token at = P->tok;
+            Vec3 f = expr_vector(P);
+            t[i].n[0] = check_index(P, &at, f.x, nn, "normal");
+            t[i].n[1] = check_index(P, &at, f.y, nn, "normal");
+            t[i].n[2] = check_index(P, &at, f.z, nn, "normal");
+        }
+        lang_expect_close(P, '}', "normal_indices", &open);
+        have_ni = true;
+    }
+    if (!have_ni && nn > 0 && nn == nv)
+        for (int i = 0; i < nt; i++)
+            for (int k = 0; k < 3; k++)
+                t[i].n[k] = t[i].v[k];
+    if (lang_accept(P, TOK_UV_INDICES)) {
+        Token open = P->tok;
+        int c = block_count(P, "uv_indices");
+        for (int i = 0; i < c; i++) {
+            lang_accept(P, ',');
+            (void)expr_vector(P);
+        }
+        lang_expect_close(P, '}', "uv_indices", &open);
+    }
+    /* A smooth triangle whose normals are all zero is drawn flat. */
+    for (int i = 0; i < nt; i++)
+        if (t[i].n[0] >= 0 && v3_len(n[t[i].n[0]]) == 0.0 && v3_len(n[t[i].n[1]]) == 0.0 &&
+            v3_len(n[t[i].n[2]]) == 0.0)
+            t[i].n[0] = t[i].n[1] = t[i].n[2] = -1;
+    Object *o = mesh_new(a, v, nv, n, nn, t, nt, NULL, 0);
+    if (!o)
+        lang_nomem(P);
+    *mp = (Mesh *)o;
+    return o;
+}
+
+Object *mesh_parse_args(Parser *P, int kind, const Token *kw)
+{
+    (void)kw;
+    Mesh *m = NULL;
+    Object *o = kind == TOK_MESH ? parse_mesh(P, &m) : parse_mesh2(P, &m);
+    for (;;) {
+        if (lang_accept(P, TOK_INSIDE_VECTOR)) {
+            Token at = P->tok;
+            Vec3 iv = expr_vector(P);
+            if (v3_len(iv) == 0.0)
+                lang_error_at(P, &at, PT_ERR_PARSE, "inside_vector must not be zero");
+            m->has_inside = true;
+            m->inside_vector = v3_norm(iv);
+        } else if (lang_accept(P, TOK_HIERARCHY)) {
+            if (expr_starts(P))
+                (void)expr_float(P);
+        } else {
+            break;
+        }
+    }
+    return o;
+}

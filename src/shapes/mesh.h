@@ -1,0 +1,63 @@
+/* mesh.h — shapes stage: mesh and mesh2 (mesh.c), triangles indexing
+ * shared vertex, normal and uv arrays, under their own compact BVH
+ * (mesh_bvh.c) so that a mesh of millions of triangles renders. */
+#ifndef PT_SHAPES_MESH_H
+#define PT_SHAPES_MESH_H
+
+#include <stdint.h>
+
+#include "scene/scene.h"
+
+/* One triangle: vertex indices, normal indices (n[0] < 0: flat), texture
+ * index into Mesh.textures (-1: the mesh's own texture). */
+typedef struct MeshTri {
+    int32_t v[3];
+    int32_t n[3];
+    int32_t tex;
+} MeshTri;
+
+/* A BVH node: float box rounded outward; inner (count 0): children at
+ * first and first + 1; leaf: tris [first, first + count). */
+typedef struct MeshNode {
+    float lo[3], hi[3];
+    uint32_t first;
+    uint32_t count;
+} MeshNode;
+
+typedef struct MeshBvh {
+    MeshNode *nodes;
+    int n_nodes;
+} MeshBvh;
+
+/* Largest triangles per BVH leaf. */
+#define MESH_BVH_LEAF 4
+
+typedef struct Mesh {
+    Object base;
+    int nv, nn, ntri, ntex;
+    const Vec3 *v;        /* vertices */
+    const Vec3 *n;        /* unit normals */
+    MeshTri *tri;         /* in BVH leaf order */
+    const Texture **textures; /* per-triangle textures (mesh: one per distinct texture) */
+    Object **parts;       /* ntex view objects: a hit on a textured triangle names one */
+    bool has_inside;
+    Vec3 inside_vector;
+    MeshBvh bvh;
+    BBox box;
+} Mesh;
+
+extern const ObjectClass mesh_class;
+
+/* Build the mesh (arrays are kept by pointer; tri is reordered). NULL if
+ * out of memory.  Triangles with an index out of range must have been
+ * rejected by the caller. Degenerate triangles are never hit. */
+Object *mesh_new(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri *tri,
+                 int ntri, const Texture **textures, int ntex);
+
+/* BVH over the triangles (mesh_bvh.c); reorders m->tri.  False if out of
+ * memory. */
+bool mesh_bvh_build(Arena *a, Mesh *m);
+/* Append every hit with t in (tmin, tmax). */
+int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, HitList *out);
+
+#endif /* PT_SHAPES_MESH_H */

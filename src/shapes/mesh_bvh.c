@@ -1,0 +1,181 @@
+/* mesh_bvh.c — shapes stage: the BVH of a mesh's triangles.  Built once
+ * at construction by recursive median splits on the longest axis of the
+ * centroid box (quickselect partition, O(n log n)); boxes stored as float
+ * rounded outward; traversal collects every hit in (tmin, tmax) with the
+ * watertight triangle routine of triangle.c, so rays through shared edges
+ * and vertices do not slip between neighbouring triangles. */
+#include <float.h>
+
+#include "shapes/mesh.h"
+#include "shapes/polytri.h"
+
+/* Depth of the traversal stack; the median split keeps depth below
+ * log2(ntri) + 1, so 64 covers any mesh that fits in memory. */
+#define MESH_STACK 64
+
+static float down(double x)
+{
+    float f = (float)x;
+    return (double)f > x ? nextafterf(f, -FLT_MAX) : f;
+}
+
+static float up(double x)
+{
+    float f = (float)x;
+    return (double)f < x ? nextafterf(f, FLT_MAX) : f;
+}
+
+static double centroid(const Mesh *m, const MeshTri *t, int axis)
+{
+    double s = 0;
+    for (int k = 0; k < 3; k++)
+        s += v3_comp(m->v[t->v[k]], axis);
+    return s;
+}
+
+/* Partially order tri[lo..hi) so the element of rank k (by centroid on
+ * axis) is at k, smaller before, larger after. */
+static void select_k(const Mesh *m, MeshTri *tri, int lo, int hi, int k, int axis)
+{
+    while (hi - lo > 1) {
+        double piv = centroid(m, &tri[lo + (hi - lo) / 2], axis);
+        int i = lo, j = hi - 1;
+        while (i <= j) {
+            while (centroid(m, &tri[i], axis) < piv)
+                i++;
+            while (centroid(m, &tri[j], axis) > piv)
+                j--;
+            if (i <= j) {
+                MeshTri s = tri[i];
+                tri[i] = tri[j];
+                tri[j] = s;
+                i++;
+                j--;
+            }
+        }
+        if (k <= j)
+            hi = j + 1;
+        else if (k >= i)
+            lo = i;
+        else
+            return;
+    }
+}
+
+typedef struct Build {
+    Mesh *m;
+    MeshNode *nodes;
+    int n;
+} Build;
+
+static void build(Build *b, int node, int lo, int hi)
+{
+    const Mesh *m = b->m;
+    Vec3 blo = v3(INFINITY, INFINITY, INFINITY), bhi = v3(-INFINITY, -INFINITY, -INFINITY);
+    Vec3 clo = blo, chi = bhi;
+    for (int i = lo; i < hi; i++) {
+        Vec3 c = v3(0, 0, 0);
+        for (int k = 0; k < 3; k++) {
+            Vec3 p = m->v[m->tri[i].v[k]];
+            blo = v3_min(blo, p);
+            bhi = v3_max(bhi, p);
+            c = v3_add(c, p);
+        }
+        clo = v3_min(clo, c);
+        chi = v3_max(chi, c);
+    }
+    MeshNode *nd = &b->nodes[node];
+    nd->lo[0] = down(blo.x);
+    nd->lo[1] = down(blo.y);
+    nd->lo[2] = down(blo.z);
+    nd->hi[0] = up(bhi.x);
+    nd->hi[1] = up(bhi.y);
+    nd->hi[2] = up(bhi.z);
+    Vec3 ext = v3_sub(chi, clo);
+    if (hi - lo <= MESH_BVH_LEAF || (ext.x == 0 && ext.y == 0 && ext.z == 0)) {
+        nd->first = (uint32_t)lo;
+        nd->count = (uint32_t)(hi - lo);
+        return;
+    }
+    int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
+    int mid = lo + (hi - lo) / 2;
+    select_k(m, m->tri, lo, hi, mid, axis);
+    int c = b->n;
+    b->n += 2;
+    nd->first = (uint32_t)c;
+    nd->count = 0;
+    build(b, c, lo, mid);
+    build(b, c + 1, mid, hi);
+}
+
+bool mesh_bvh_build(Arena *a, Mesh *m)
+{
+    m->bvh.nodes = NULL;
+    m->bvh.n_nodes = 0;
+    if (m->ntri == 0)
+        return true;
+    /* A binary tree with leaves of >= 1 triangle has < 2 ntri nodes. */
+    size_t cap = 2 * (size_t)m->ntri;
+    MeshNode *nodes = arena_alloc(a, cap * sizeof *nodes);
+    if (!nodes)
+        return false;
+    Build b = {m, nodes, 1};
+    build(&b, 0, 0, m->ntri);
+    m->bvh.nodes = nodes;
+    m->bvh.n_nodes = b.n;
+    return true;
+}
+
+static bool node_hit(const MeshNode *nd, Vec3 o, Vec3 inv, double tmin, double tmax)
+{
+    double oo[3] = {o.x, o.y, o.z}, ii[3] = {inv.x, inv.y, inv.z};
+    for (int k = 0; k < 3; k++) {
+        double t0 = (nd->lo[k] - oo[k]) * ii[k], t1 = (nd->hi[k] - oo[k]) * ii[k];
+        if (isnan(t0) || isnan(t1)) {
+            if (oo[k] < nd->lo[k] || oo[k] > nd->hi[k])
+                return false;
+            continue;
+        }
+        if (t0 > t1) {
+            double s = t0;
+            t0 = t1;
+            t1 = s;
+        }
+        tmin = fmax(tmin, t0);
+        tmax = fmin(tmax, t1);
+        if (tmin > tmax)
+            return false;
+    }
+    return true;
+}
+
+int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, HitList *out)
+{
+    if (!m->bvh.n_nodes)
+        return 0;
+    Vec3 inv = v3(1.0 / r->d.x, 1.0 / r->d.y, 1.0 / r->d.z);
+    uint32_t stack[MESH_STACK];
+    int sp = 0, n = 0;
+    stack[sp++] = 0;
+    while (sp) {
+        const MeshNode *nd = &m->bvh.nodes[stack[--sp]];
+        if (!node_hit(nd, r->o, inv, tmin, tmax))
+            continue;
+        if (nd->count == 0) {
+            stack[sp++] = nd->first;
+            stack[sp++] = nd->first + 1;
+            continue;
+        }
+        for (uint32_t i = nd->first; i < nd->first + nd->count; i++) {
+            const MeshTri *tr = &m->tri[i];
+            Vec3 p[3] = {m->v[tr->v[0]], m->v[tr->v[1]], m->v[tr->v[2]]};
+            double t, w[3];
+            if (!triangle_ray(p, r, tmin, tmax, &t, w))
+                continue;
+            Hit h = {t, &m->base, (int)i, w[1], w[2]};
+            if (hitlist_push(out, h))
+                n++;
+        }
+    }
+    return n;
+}
