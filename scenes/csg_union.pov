@@ -1,6 +1,7 @@
 // csg_union.pov — union: overlapping spheres and a box (all surfaces kept,
 // each child's own texture; the union's texture goes to the children that
-// have none), a union of a plane-clipped pair, and a transformed union.
+// have none), a union of a plane-clipped pair, a transformed union, and a
+// union with one no_shadow child (only that child casts no shadow).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 3, -7> look_at <0, 0.6, 0> angle 50 }
@@ -27,4 +28,11 @@ union {
   sphere { <0, 0.5, 0>, 0.5 }
   pigment { color rgb <0.8, 0.3, 0.8> }
   scale <1, 1.5, 0.8> rotate <0, 30, 0> translate <2.4, -0.2, -0.5>
+}
+// no_shadow on one child of a union: only that child casts no shadow
+union {
+  sphere { <-0.35, 0, 0>, 0.3 no_shadow }
+  sphere { <0.35, 0, 0>, 0.3 }
+  pigment { color rgb <1, 0.6, 0.2> }
+  translate <-0.6, -0.7, -2>
 }

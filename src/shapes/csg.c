@@ -243,7 +243,8 @@ static Vec3 csg_normal(const Object *o, Vec3 p, const Hit *h)
 /* Contract: the node's world box (its transform is always NULL).  As side
  * effects, run once per render by object_prepare() on the root, top-down:
  *  - POV-Ray's post-processing of compound objects: a child without a
- *    texture (or interior) takes the node's.  POV-Ray does this when the
+ *    texture (or interior) takes the node's, and no_shadow is inherited
+ *    (the shadow feeler tests each hit's leaf).  POV-Ray does this when the
  *    finished top-level object enters the scene, not when a CSG is
  *    declared, so `object { Declared pigment { ... } }` still reaches the
  *    untextured children (measured); doing it here has the same effect;
@@ -257,6 +258,7 @@ static BBox csg_bounds(const Object *o)
             ch->texture = o->texture;
         if (!ch->interior)
             ch->interior = o->interior;
+        ch->flags |= o->flags & (unsigned)OBJ_NO_SHADOW;
         object_prepare(ch);
     }
     if (c->n == 0) {
