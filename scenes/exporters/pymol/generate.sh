@@ -31,7 +31,7 @@ cmd.orient()
 save('pept_sticks.pov')
 
 cmd.show('surface')
-cmd.set('surface_quality', 0)
+cmd.set('surface_quality', -1)
 cmd.set('transparency', 0.4)
 cmd.set('orthoscopic', 1)
 cmd.orient()

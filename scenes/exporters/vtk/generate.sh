@@ -3,7 +3,7 @@
 # (vtkPOVExporter, Debian's python3-vtk9 9.1.0, an off-screen render window
 # under xvfb-run).
 #
-#   iso.pov      three isosurfaces of a quadric sampled on a 30^3 grid
+#   iso.pov      three isosurfaces of a quadric sampled on a 24^3 grid
 #                (vtkSampleFunction + vtkContourFilter), coloured by scalar:
 #                one mesh2 with a per-vertex texture_list
 #   actors.pov   a half-transparent sphere, a shiny cone, a cube with a
@@ -36,7 +36,7 @@ q = vtk.vtkQuadric()
 q.SetCoefficients(.5, 1, .2, 0, .1, 0, 0, .2, 0, 0)
 s = vtk.vtkSampleFunction()
 s.SetImplicitFunction(q)
-s.SetSampleDimensions(30, 30, 30)
+s.SetSampleDimensions(24, 24, 24)
 c = vtk.vtkContourFilter()
 c.SetInputConnection(s.GetOutputPort())
 c.GenerateValues(3, 0.0, 1.2)
