@@ -36,7 +36,6 @@ typedef struct Pass {
     float *rgba;
     Sample *samples;           /* centres (w-strided) or corners ((w+1)-strided) */
     Sample *grid;              /* method 1: supersampled values (w-strided) */
-    Sample *val;               /* method 1: current pixel values (w-strided) */
     unsigned char *flags;      /* method 1: M1_* bits */
     int bw;                    /* method 1: blocks per block row */
     /* Progress report (stderr), written by the caller's thread only. */
@@ -249,7 +248,9 @@ static void method1_block(Pass *p, RenderCounters *cnt, int blk)
     int bx0 = p->x0 + (blk % p->bw) * RENDER_BLOCK, by0 = p->y0 + (blk / p->bw) * RENDER_BLOCK;
     int bx1 = bx0 + RENDER_BLOCK < p->x1 ? bx0 + RENDER_BLOCK : p->x1;
     int by1 = by0 + RENDER_BLOCK < p->y1 ? by0 + RENDER_BLOCK : p->y1;
-    Sample *val = p->val;
+    /* A pixel's current value is its grid value once M1_DONE is set, its
+     * centre sample before: no separate array (32 bytes a pixel saved). */
+#define M1_VAL(j) ((p->flags[j] & M1_DONE) ? &p->grid[j] : &p->samples[j])
     for (int y = by0; y < by1; y++) {
         for (int x = bx0; x < bx1; x++) {
             size_t i = (size_t)y * w + (size_t)x;
@@ -261,26 +262,25 @@ static void method1_block(Pass *p, RenderCounters *cnt, int blk)
                     continue;
                 size_t j = k == 0 ? i - 1 : i - w;
                 bool inside = k == 0 ? x > bx0 : y > by0;
-                const Sample *ref = inside ? &val[j] : &p->samples[j];
+                const Sample *ref = inside ? M1_VAL(j) : &p->samples[j];
                 if (sample_diff(cp, ref, ig) < thr)
                     continue;
                 ss = true;
                 if (inside && !(p->flags[j] & M1_DONE)) {
-                    val[j] = method1_grid(c, cnt, p, j);
+                    method1_grid(c, cnt, p, j);
                     p->flags[j] |= M1_DONE;
                 }
             }
             if (ss) {
-                val[i] = method1_grid(c, cnt, p, i);
+                method1_grid(c, cnt, p, i);
                 p->flags[i] |= M1_DONE;
-            } else {
-                val[i] = *cp;
             }
         }
     }
     for (int y = by0; y < by1; y++)
         for (int x = bx0; x < bx1; x++)
-            sample_put(p->rgba, c->width, x, y, val[(size_t)y * w + (size_t)x]);
+            sample_put(p->rgba, c->width, x, y, *M1_VAL((size_t)y * w + (size_t)x));
+#undef M1_VAL
 }
 
 static void camera_media(RenderCtx *c)
@@ -368,15 +368,13 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         size_t np = (size_t)w * (size_t)h;
         Sample *cen = pt_malloc(np * sizeof *cen);
         Sample *grid = pt_malloc(np * sizeof *grid);
-        Sample *val = pt_malloc(np * sizeof *val);
         unsigned char *fl = pt_calloc(np, 1);
-        if (!cen || !grid || !val || !fl) {
+        if (!cen || !grid || !fl) {
             rc = fail(err, PT_ERR_NOMEM, "out of memory");
         } else {
             p.samples = cen;
             p.grid = grid;
             p.flags = fl;
-            p.val = val;
             p.kind = PASS_CENTRES;
             run_pass(&p, wk, nt);
             /* Blocks are the jobs of the second pass. */
@@ -388,7 +386,6 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         }
         pt_free(cen);
         pt_free(grid);
-        pt_free(val);
         pt_free(fl);
     }
     double t2 = now_seconds();
