@@ -1,7 +1,7 @@
 # tests/patch.mk — bicubic_patch (src/shapes/bicubic.c, src/lang/patch.c):
 # the library sources (kept here, with their owner's tests), the unit test,
 # and the conformance scenes compared with POV-Ray 3.7 (check-scene.sh).
-libpovtrace_a_SOURCES += src/shapes/bicubic.h src/shapes/bicubic.c \
+libpovtrace_a_SOURCES += src/shapes/bicubic.h src/shapes/bicubic.c src/shapes/bicubic_exact.c \
 	src/lang/patch.h src/lang/patch.c
 PATCH_SCENES = scenes/patch_type0.pov scenes/patch_type1.pov scenes/mesh_basic.pov \
 	scenes/mesh2_basic.pov
@@ -10,3 +10,14 @@ EXTRA_DIST += $(PATCH_SCENES)
 # mesh and mesh2 (src/shapes/mesh*.c, src/lang/mesh.c).
 libpovtrace_a_SOURCES += src/shapes/mesh.h src/shapes/mesh.c src/shapes/mesh_bvh.c \
 	src/lang/mesh.h src/lang/mesh.c
+check_PROGRAMS += tests/unit/test_patch
+tests_unit_test_patch_SOURCES = tests/unit/test_patch.c
+tests_unit_test_patch_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_patch
+check_PROGRAMS += tests/unit/test_mesh
+tests_unit_test_mesh_SOURCES = tests/unit/test_mesh.c
+tests_unit_test_mesh_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_mesh
+# Exact mode (povtrace extension) against a converged tessellation.
+TESTS += tests/patch_exact.sh
+EXTRA_DIST += tests/patch_exact.sh scenes/patch_exact.pov

@@ -63,7 +63,7 @@
     K(FADE_COLOUR, "fade_colour") \
     /* bicubic_patch (issue 5) */ \
     K(BICUBIC_PATCH, "bicubic_patch") K(FLATNESS, "flatness") K(TYPE, "type") \
-    K(U_STEPS, "u_steps") K(V_STEPS, "v_steps") \
+    K(U_STEPS, "u_steps") K(V_STEPS, "v_steps") K(ACCURACY, "accuracy") K(EXACT, "exact") \
     /* mesh and mesh2 (issue 5) */ \
     K(MESH, "mesh") K(MESH2, "mesh2") K(INSIDE_VECTOR, "inside_vector") \
     K(HIERARCHY, "hierarchy") K(VERTEX_VECTORS, "vertex_vectors") \

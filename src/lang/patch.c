@@ -3,6 +3,8 @@
  * BICUBIC_PATCH = bicubic_patch '{' { PATCH_ITEM } VECTOR { [','] VECTOR }
  *                 (16 vectors) { MODIFIER } '}'
  * PATCH_ITEM    = type FLOAT | flatness FLOAT | u_steps FLOAT | v_steps FLOAT
+ *               | accuracy exact   (povtrace extension: the true surface;
+ *                                   POV-Ray rejects `accuracy` here)
  * As in POV-Ray, `type` is required and must be 0 or 1; steps are
  * truncated to integers.
  *
@@ -46,6 +48,7 @@ Object *patch_parse_args(Parser *P, int kind, const Token *kw)
     (void)kind;
     int type = -1, us = 0, vs = 0;
     double flat = 0.0;
+    bool exact = false;
     for (;;) {
         if (lang_accept(P, TOK_TYPE)) {
             Token at = P->tok;
@@ -59,6 +62,9 @@ Object *patch_parse_args(Parser *P, int kind, const Token *kw)
             us = parse_steps(P);
         } else if (lang_accept(P, TOK_V_STEPS)) {
             vs = parse_steps(P);
+        } else if (lang_accept(P, TOK_ACCURACY)) {
+            lang_expect(P, TOK_EXACT);
+            exact = true;
         } else {
             break;
         }
@@ -74,5 +80,7 @@ Object *patch_parse_args(Parser *P, int kind, const Token *kw)
     Object *o = bicubic_new(&P->scene->arena, cp, type, flat, us, vs);
     if (!o)
         lang_nomem(P);
+    if (exact)
+        bicubic_set_exact(o);
     return o;
 }

@@ -177,6 +177,8 @@ static int bicubic_intersect(const Object *o, const Ray *r, double tmin, double 
     Vec3 inv = v3(1.0 / r->d.x, 1.0 / r->d.y, 1.0 / r->d.z);
     if (!ray_box(&b->box, r->o, inv, tmin, tmax))
         return 0;
+    if (b->exact)
+        return bicubic_exact_intersect(b, r, tmin, tmax, out);
     int n = 0;
     for (int bi = 0; bi < b->nbu; bi++)
         for (int bj = 0; bj < b->nbv; bj++) {
@@ -206,6 +208,11 @@ static Vec3 bicubic_normal(const Object *o, Vec3 p, const Hit *h)
 {
     (void)p;
     const Bicubic *b = (const Bicubic *)o;
+    if (h->face == BICUBIC_FACE_EXACT) {
+        Vec3 ext = v3_sub(b->box.hi, b->box.lo);
+        Vec3 n = patch_normal(b->cp, h->u, h->v, v3_dot(ext, ext));
+        return v3_dot(n, n) > 0.0 ? n : v3(0, 1, 0);
+    }
     int cell = h->face / 2, k = h->face % 2;
     int i = cell / b->nv, j = cell % b->nv;
     Vec3 q[3];
@@ -306,4 +313,18 @@ Object *bicubic_new(Arena *a, const Vec3 cp[16], int type, double flatness, int 
             box_join(&b->box, &c);
         }
     return &b->base;
+}
+
+void bicubic_set_exact(Object *o)
+{
+    Bicubic *b = (Bicubic *)o;
+    b->exact = true;
+    BBox cb = box_empty();
+    for (int k = 0; k < 16; k++)
+        box_add(&cb, b->cp[k]);
+    Vec3 ext = v3_sub(cb.hi, cb.lo);
+    double pd = BICUBIC_BOX_PAD * v3_len(ext) + 1e-300;
+    cb.lo = v3_sub(cb.lo, v3(pd, pd, pd));
+    cb.hi = v3_add(cb.hi, v3(pd, pd, pd));
+    b->box = cb;
 }

@@ -23,6 +23,7 @@ typedef struct Bicubic {
     int nbu, nbv;     /* coarse block counts */
     BBox *block;      /* nbu*nbv boxes over bs x bs cells */
     BBox box;
+    bool exact;       /* povtrace extension `accuracy exact`: the true surface */
 } Bicubic;
 
 extern const ObjectClass bicubic_class;
@@ -35,5 +36,16 @@ Vec3 bicubic_eval(const Vec3 cp[16], double u, double v, Vec3 *du, Vec3 *dv);
  * [0, BICUBIC_MAX_STEPS]. */
 Object *bicubic_new(Arena *a, const Vec3 cp[16], int type, double flatness, int u_steps,
                     int v_steps);
+
+/* Switch a patch to exact mode (the true Bezier surface, not the
+ * tessellation); its box becomes the control points' box. */
+void bicubic_set_exact(Object *o);
+
+/* Exact mode (bicubic_exact.c): append every hit of the true surface with
+ * t in (tmin, tmax); Hit.face = BICUBIC_FACE_EXACT, Hit.u/v the
+ * parameters. */
+#define BICUBIC_FACE_EXACT (-1)
+int bicubic_exact_intersect(const Bicubic *b, const Ray *r, double tmin, double tmax,
+                            HitList *out);
 
 #endif /* PT_SHAPES_BICUBIC_H */

@@ -13,16 +13,26 @@
  * log2(ntri) + 1, so 64 covers any mesh that fits in memory. */
 #define MESH_STACK 64
 
+/* Node boxes are widened by this fraction of their size plus two float
+ * steps: a ray through a vertex on a box face must not be rejected by the
+ * rounding of the slab test (measured: exact float boxes let 1% of the
+ * rays aimed at shared vertices slip). */
+#define MESH_BOX_PAD 1e-7
+
 static float down(double x)
 {
     float f = (float)x;
-    return (double)f > x ? nextafterf(f, -FLT_MAX) : f;
+    if ((double)f > x)
+        f = nextafterf(f, -FLT_MAX);
+    return nextafterf(nextafterf(f, -FLT_MAX), -FLT_MAX);
 }
 
 static float up(double x)
 {
     float f = (float)x;
-    return (double)f < x ? nextafterf(f, FLT_MAX) : f;
+    if ((double)f < x)
+        f = nextafterf(f, FLT_MAX);
+    return nextafterf(nextafterf(f, FLT_MAX), FLT_MAX);
 }
 
 static double centroid(const Mesh *m, const MeshTri *t, int axis)
@@ -85,6 +95,9 @@ static void build(Build *b, int node, int lo, int hi)
         chi = v3_max(chi, c);
     }
     MeshNode *nd = &b->nodes[node];
+    Vec3 pad = v3_scale(v3_sub(bhi, blo), MESH_BOX_PAD);
+    blo = v3_sub(blo, pad);
+    bhi = v3_add(bhi, pad);
     nd->lo[0] = down(blo.x);
     nd->lo[1] = down(blo.y);
     nd->lo[2] = down(blo.z);
