@@ -20,4 +20,7 @@ tests_unit_test_mesh_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_mesh
 # Exact mode (povtrace extension) against a converged tessellation.
 TESTS += tests/patch_exact.sh
-EXTRA_DIST += tests/patch_exact.sh scenes/patch_exact.pov
+EXTRA_DIST += tests/patch_exact.sh scenes/patch_ext/exact.pov
+# POV-Ray's teapot.inc in place (skips without povray-examples).
+TESTS += tests/patch_teapot.sh
+EXTRA_DIST += tests/patch_teapot.sh scenes/patch_ext/teapot.pov reference/patch_teapot.png

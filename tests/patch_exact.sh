@@ -1,5 +1,5 @@
 #!/bin/sh
-# patch_exact.sh — exact-mode bicubic patches (scenes/patch_exact.pov, a
+# patch_exact.sh — exact-mode bicubic patches (scenes/patch_ext/exact.pov, a
 # povtrace extension with no POV-Ray reference) against a converged
 # tessellated render: the same scene with `accuracy exact` replaced by
 # `u_steps 8 v_steps 8` (65536 sub-patches per patch).  Passes when at
@@ -12,9 +12,9 @@ pt=${POVTRACE:-./povtrace}
 command -v idiff >/dev/null 2>&1 || { echo "patch_exact: no idiff: skip"; exit 77; }
 work=$(mktemp -d /tmp/patch_exact.XXXXXX) || exit 1
 trap 'rm -rf "$work"' EXIT
-sed 's/accuracy exact/u_steps 8 v_steps 8/' "$top/scenes/patch_exact.pov" > "$work/tess.pov"
+sed 's/accuracy exact/u_steps 8 v_steps 8/' "$top/scenes/patch_ext/exact.pov" > "$work/tess.pov"
 sw="+W320 +H240 -D -GA -J -A +FN8 -UA"
-"$pt" $sw "+I$top/scenes/patch_exact.pov" "+O$work/exact.png" >"$work/log" 2>&1 ||
+"$pt" $sw "+I$top/scenes/patch_ext/exact.pov" "+O$work/exact.png" >"$work/log" 2>&1 ||
     { cat "$work/log"; echo "patch_exact: exact render failed"; exit 1; }
 "$pt" $sw "+I$work/tess.pov" "+O$work/tess.png" >"$work/log" 2>&1 ||
     { cat "$work/log"; echo "patch_exact: tessellated render failed"; exit 1; }

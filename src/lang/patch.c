@@ -11,7 +11,10 @@
  * POV-Ray reads `u_steps 3 <0,0,0> ...` as the number 3 then the first
  * point ('<' is no comparison outside parentheses there), while
  * expr_float would read a comparison `3 < 0`: a literal number is
- * therefore taken on its own (item_float). */
+ * therefore taken on its own (item_float).  Likewise the points may be
+ * written without commas (`<1,0,0> <2,0,0>`, as POV-Ray's teapot.inc
+ * does): a point that starts with '<' is read as a vector literal on its
+ * own (parse_point). */
 #include "lang/patch.h"
 
 #include "shapes/bicubic.h"
@@ -30,6 +33,34 @@ static double item_float(Parser *P)
     if (k == '+' || k == '-' || k == '*' || k == '/')
         lang_error(P, "put an expression after a bicubic_patch item in parentheses");
     return v;
+}
+
+/* A control point: a vector literal alone, else any vector expression. */
+static Vec3 parse_point(Parser *P)
+{
+    if (P->tok.kind != '<')
+        return expr_vector(P);
+    Token open = P->tok;
+    lang_advance(P);
+    int save = P->no_gt;
+    P->no_gt = 1;
+    double c[3];
+    int n = 0;
+    do {
+        if (n == 3)
+            lang_error(P, "a bicubic_patch point has 3 components");
+        c[n++] = expr_float(P);
+    } while (lang_accept(P, ','));
+    P->no_gt = save;
+    lang_expect_close(P, '>', "<", &open);
+    if (n == 2)
+        c[2] = 0.0;
+    if (n < 2)
+        lang_error_at(P, &open, PT_ERR_PARSE, "a vector needs at least 2 components");
+    int k = P->tok.kind;
+    if (k == '*' || k == '/' || k == '+')
+        lang_error(P, "put a bicubic_patch point expression in parentheses");
+    return v3(c[0], c[1], c[2]);
 }
 
 static int parse_steps(Parser *P)
@@ -75,7 +106,7 @@ Object *patch_parse_args(Parser *P, int kind, const Token *kw)
     for (int k = 0; k < 16; k++) {
         if (k)
             lang_accept(P, ',');
-        cp[k] = expr_vector(P);
+        cp[k] = parse_point(P);
     }
     Object *o = bicubic_new(&P->scene->arena, cp, type, flat, us, vs);
     if (!o)

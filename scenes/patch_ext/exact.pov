@@ -1,8 +1,10 @@
-// patch_exact.pov — povtrace extension, not POV-Ray: `accuracy exact` makes
+// exact.pov — povtrace extension, not POV-Ray: `accuracy exact` makes
 // a bicubic_patch intersect the true Bezier surface instead of its
 // tessellation (POV-Ray rejects the keyword here, so there is no POV-Ray
 // reference).  tests/patch_exact.sh compares this render with a converged
 // tessellated render of the same patches (u_steps 8 v_steps 8).
+// (In scenes/patch_ext/, not scenes/: make-references.sh renders every
+// scenes/*.pov with POV-Ray, which rejects this extension.)
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 4, -7> look_at <0, 0.3, 0> angle 55 }
