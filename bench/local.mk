@@ -71,3 +71,12 @@ bench-accuracy: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
 bench: bench-bvh bench-render bench-accuracy
 CLEANFILES += bench/embree_cmp$(EXEEXT)
 .PHONY: bench-bvh bench-render bench-accuracy
+
+# bicubic_patch speed vs accuracy chart and the 1M-triangle mesh2 figures
+# (bench/patch.sh writes bench/out/patch.{txt,png} and bench/out/mesh.txt).
+EXTRA_DIST += bench/patch.sh
+bench-patch: povtrace$(EXEEXT)
+	@echo "== bicubic_patch and mesh =="
+	@sh $(srcdir)/bench/patch.sh $(abs_builddir)
+bench: bench-patch
+.PHONY: bench-patch
