@@ -24,3 +24,11 @@ EXTRA_DIST += tests/patch_exact.sh scenes/patch_ext/exact.pov
 # POV-Ray's teapot.inc in place (skips without povray-examples).
 TESTS += tests/patch_teapot.sh
 EXTRA_DIST += tests/patch_teapot.sh scenes/patch_ext/teapot.pov reference/patch_teapot.png
+# Exact-arithmetic check of exact-mode hits (GMP rationals), only with CGAL.
+if HAVE_CGAL
+check_PROGRAMS += tests/cgal/exact_patch
+TESTS += tests/cgal/exact_patch
+tests_cgal_exact_patch_SOURCES = tests/cgal/exact_patch.cpp
+tests_cgal_exact_patch_LDADD = $(PT_LIBS) -lgmp
+endif
+EXTRA_DIST += tests/cgal/exact_patch.cpp
