@@ -118,6 +118,9 @@ bench glass_deep "$src/bench/scenes/glass_deep.pov" 5 $base
 bench spheres_100k "$src/bench/scenes/parse_spheres.pov" 3 $base
 bench spheres_1m "$src/bench/scenes/parse_spheres_1m.pov" 3 $base
 echo "compute = parse + bounding/prepare + trace as each program reports it; wall and rss: whole process."
+# Memory per sphere in the 1M-sphere loop: peak RSS / 10^6.
+awk '$1 == "spheres_1m" { printf "spheres_1m peak RSS per sphere: POV-Ray %.0f bytes, povtrace %.0f bytes\n",
+     $7 * 1048576 / 1e6, $14 * 1048576 / 1e6 }' "$tmp/table"
 echo "goals: compute >= 3x on every conformance scene; spheres_1m wall >= 10x and rss >= 6x."
 } | tee "$out/bench.txt"
 
