@@ -103,7 +103,7 @@ if command -v gnuplot >/dev/null 2>&1 && [ -s "$tmp/data" ]; then
         awk -v s="$sc" '$1 == s {print $3, $4 + 1e-7, $2}' "$tmp/data" | sort -g >"$tmp/$sc.pov.dat"
         awk -v s="$sc" '$1 == s {print $5, $6 + 1e-7, $2}' "$tmp/data" | sort -g >"$tmp/$sc.pt.dat"
         echo "set title \"$sc\""
-        echo "plot \"$tmp/$sc.pov.dat\" using 1:2 with linespoints pt 7 lc rgb \"#c03020\" title \"POV-Ray 3.7\", \"$tmp/$sc.pt.dat\" using 1:2 with linespoints pt 5 lc rgb \"#2060c0\" title \"povtrace\""
+        echo "plot \"$tmp/$sc.pov.dat\" using 1:2 with points pt 7 ps 1.3 lc rgb \"#c03020\" title \"POV-Ray 3.7\", \"$tmp/$sc.pt.dat\" using 1:2 with points pt 5 ps 1.3 lc rgb \"#2060c0\" title \"povtrace\""
     done
     echo "unset multiplot"
     } >"$tmp/plot.gp"
