@@ -164,6 +164,10 @@ Object *obj_parse(Parser *P)
             Binding *b = sym_lookup(&P->tok);
             if (!b)
                 lang_error(P, "undeclared identifier '%s'", P->tok.str);
+            if (b->val.kind == VAL_ARRAY) { /* object { A[i] } */
+                o = array_object_ref(P);
+                break;
+            }
             if (b->val.kind != VAL_OBJECT)
                 lang_error(P, "object expected but found %s identifier '%s'",
                            sym_kind_name(b->val.kind), P->tok.str);

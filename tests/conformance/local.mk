@@ -3,10 +3,11 @@
 TEST_EXTENSIONS = .pov
 # The povtrace under test is passed in the environment (not through
 # AM_TESTS_ENVIRONMENT, which other fragments may want to set).
-POV_LOG_COMPILER = env POVTRACE=$(abs_top_builddir)/povtrace$(EXEEXT) \
+POV_LOG_COMPILER = $(TEST_TIMEOUT) env POVTRACE=$(abs_top_builddir)/povtrace$(EXEEXT) \
 	$(SHELL) $(srcdir)/tests/conformance/check-scene.sh
 CONFORMANCE_SCENES = \
 	scenes/ambient.pov \
+	scenes/array_objects.pov \
 	scenes/antialias.pov \
 	scenes/antialias_am2.pov \
 	scenes/background.pov \
