@@ -339,8 +339,7 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
         f[3] = round_up(w->hi.x);
         f[4] = round_up(w->hi.y);
         f[5] = round_up(w->hi.z);
-        bd.ref[k].idx = (uint32_t)k;
-        b->prims[k++] = objs[i]; /* temporarily in bounded order */
+        bd.ref[k++].idx = (uint32_t)i; /* the scene index */
     }
     for (int t = threads; t > 1; t >>= 1)
         bd.spawn_depth++;
@@ -350,35 +349,14 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     for (int i = 0; i < nb; i++)
         range_add(&all, bd.ref[i].b);
     build_node(&bd, 0, 0, (uint32_t)nb, &all, 0);
-    for (int i = 0; i < nb; i++)
+    /* Leaf order: the objects and their scene indices (for ties). */
+    for (int i = 0; i < nb; i++) {
         b->order[i] = bd.ref[i].idx;
+        b->prims[i] = objs[bd.ref[i].idx];
+    }
     pt_free(bd.ref);
     b->n_nodes = (int)atomic_load(&bd.used);
     b->n_prims = nb;
-    /* ref[] holds bounded indices in leaf order: turn it into prims[] and
-     * the scene indices (order[]), using the unbounded count to map back. */
-    const Object **leaf = pt_malloc((size_t)nb * sizeof *leaf);
-    if (!leaf) {
-        bvh_free(b);
-        return false;
-    }
-    for (int i = 0; i < nb; i++)
-        leaf[i] = b->prims[b->order[i]];
-    pt_free(b->prims);
-    b->prims = leaf;
-    /* The scene index of a bounded object is recovered by walking the scene
-     * once: bounded index k <-> scene index scene_of[k]. */
-    uint32_t *scene_of = pt_malloc((size_t)nb * sizeof *scene_of);
-    if (!scene_of) {
-        bvh_free(b);
-        return false;
-    }
-    for (int i = 0, kk = 0; i < n; i++)
-        if (box_usable(&objs[i]->wbox))
-            scene_of[kk++] = (uint32_t)i;
-    for (int i = 0; i < nb; i++)
-        b->order[i] = scene_of[b->order[i]];
-    pt_free(scene_of);
     BvhNode *shrunk = pt_realloc(b->nodes, (size_t)b->n_nodes * sizeof *b->nodes);
     if (shrunk)
         b->nodes = shrunk;
