@@ -12,9 +12,10 @@
 #include "scene/scene.h"
 
 /* Below this many bounded objects the BVH is a plain list (no boxes, no
- * nodes).  bench/bvh_cross measured the crossover (shared, noisy machine):
- * the tree beats the list from 6-9 spheres and from 3-4 boxes on, so
- * from 6 on for the cheapest kinds; costlier kinds (tori, CSG) gain more. */
+ * nodes).  bench/bvh_cross measured the crossover (shared, noisy machine,
+ * two runs): the tree beats the list from 7-14 spheres and from 3-4 boxes
+ * on; 6 is between the cheapest kind and the others (tori, CSG, meshes
+ * cost more per test than boxes and gain more from the tree). */
 #define BVH_MIN_OBJECTS 6
 
 /* Most objects in one leaf; the SAH may make smaller leaves. */
