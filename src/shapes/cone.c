@@ -96,10 +96,7 @@ static Vec3 cone_normal(const Object *o, Vec3 p, const Hit *h)
 static BBox cone_bounds(const Object *o)
 {
     const Cone *c = (const Cone *)o;
-    BBox b0 = shape_disc_bounds(c->base_pt, c->ax.u, c->r_base);
-    BBox b1 = shape_disc_bounds(c->cap_pt, c->ax.u, c->r_cap);
-    BBox b = {v3_min(b0.lo, b1.lo), v3_max(b0.hi, b1.hi)};
-    return b;
+    return shape_frustum_bounds(c->base_pt, c->r_base, c->cap_pt, c->r_cap, c->ax.u);
 }
 
 const ObjectClass cone_class = {

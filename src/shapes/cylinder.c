@@ -58,6 +58,14 @@ BBox shape_disc_bounds(Vec3 c, Vec3 u, double r)
     return b;
 }
 
+BBox shape_frustum_bounds(Vec3 c0, double r0, Vec3 c1, double r1, Vec3 u)
+{
+    BBox b0 = shape_disc_bounds(c0, u, r0);
+    BBox b1 = shape_disc_bounds(c1, u, r1);
+    BBox b = {v3_min(b0.lo, b1.lo), v3_max(b0.hi, b1.hi)};
+    return b;
+}
+
 double shape_ray_nearest(Vec3 o, Vec3 d, Vec3 c)
 {
     return v3_dot(v3_sub(c, o), d) / v3_dot(d, d);
@@ -141,10 +149,7 @@ static Vec3 cylinder_normal(const Object *o, Vec3 p, const Hit *h)
 static BBox cylinder_bounds(const Object *o)
 {
     const Cylinder *c = (const Cylinder *)o;
-    BBox b0 = shape_disc_bounds(c->base_pt, c->ax.u, c->radius);
-    BBox b1 = shape_disc_bounds(c->cap_pt, c->ax.u, c->radius);
-    BBox b = {v3_min(b0.lo, b1.lo), v3_max(b0.hi, b1.hi)};
-    return b;
+    return shape_frustum_bounds(c->base_pt, c->radius, c->cap_pt, c->radius, c->ax.u);
 }
 
 const ObjectClass cylinder_class = {

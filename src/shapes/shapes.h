@@ -86,6 +86,8 @@ Vec3 shape_axis_point(const ShapeAxis *ax, Vec3 p);
 Vec3 shape_axis_dir(const ShapeAxis *ax, Vec3 d);
 /* Tight box of a disc of radius r centred at c, perpendicular to unit u. */
 BBox shape_disc_bounds(Vec3 c, Vec3 u, double r);
+/* Tight box of the solid between two such discs (cylinder, cone). */
+BBox shape_frustum_bounds(Vec3 c0, double r0, Vec3 c1, double r1, Vec3 u);
 /* Parameter of the point of the ray o + t d nearest to c (d != 0). */
 double shape_ray_nearest(Vec3 o, Vec3 d, Vec3 c);
 
