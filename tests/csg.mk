@@ -2,7 +2,7 @@
 # triangle.c): unit tests, the exact-arithmetic check, and the feature
 # scenes compared with POV-Ray 3.7 (run by tests/conformance/check-scene.sh).
 check_PROGRAMS += tests/unit/test_csg tests/unit/test_polytri
-tests_unit_test_csg_SOURCES = tests/unit/test_csg.c
+tests_unit_test_csg_SOURCES = tests/unit/test_csg.c tests/unit/shape_check.h
 tests_unit_test_csg_LDADD = $(PT_LIBS)
 tests_unit_test_polytri_SOURCES = tests/unit/test_polytri.c
 tests_unit_test_polytri_LDADD = $(PT_LIBS)

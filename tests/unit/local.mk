@@ -2,6 +2,6 @@
 check_PROGRAMS += tests/unit/test_vec tests/unit/test_shapes
 tests_unit_test_vec_SOURCES = tests/unit/test_vec.c
 tests_unit_test_vec_LDADD = $(PT_LIBS)
-tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c
+tests_unit_test_shapes_SOURCES = tests/unit/test_shapes.c tests/unit/shape_check.h
 tests_unit_test_shapes_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_vec tests/unit/test_shapes

@@ -16,37 +16,11 @@
 #include "shapes/csg.h"
 #include "shapes/shapes.h"
 
-static int failures, checks;
+#include "shape_check.h"
 
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
-
-static int cmp_hit(const void *a, const void *b)
-{
-    double x = ((const Hit *)a)->t, y = ((const Hit *)b)->t;
-    return x < y ? -1 : x > y;
-}
-
-/* All hits of o along (org, dir) in (tmin, tmax), sorted; count returned. */
 static int hits(const Object *o, Vec3 org, Vec3 dir, double tmin, double tmax, Hit out[16])
 {
-    Hit buf[4]; /* small on purpose: the list must grow on the heap */
-    HitList hl;
-    hitlist_init(&hl, buf, 4);
-    Ray r = {org, dir};
-    object_intersect(o, &r, tmin, tmax, &hl);
-    int n = hl.n < 16 ? hl.n : 16;
-    for (int i = 0; i < n; i++)
-        out[i] = hl.hits[i];
-    hitlist_free(&hl);
-    qsort(out, (size_t)n, sizeof *out, cmp_hit);
-    return n;
+    return collect_hits(o, org, dir, tmin, tmax, out, 16);
 }
 
 static bool near(double a, double b) { return fabs(a - b) < 1e-12; }
@@ -224,7 +198,7 @@ int main(void)
     /* Texture/interior promotion at prepare time, top-down through nested
      * nodes; a child's own texture wins. */
     static const Texture tx_outer, tx_own;
-    static const Interior in_outer = {1.5};
+    static const Interior in_outer = {.ior = 1.5};
     Object *L1 = sphere_new(&ar, v3(0, 0, 0), 1), *L2 = sphere_new(&ar, v3(1, 0, 0), 1);
     Object *L3 = sphere_new(&ar, v3(2, 0, 0), 1);
     L2->texture = &tx_own;

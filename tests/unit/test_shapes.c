@@ -10,37 +10,11 @@
 #include "scene/scene.h"
 #include "shapes/shapes.h"
 
-static int failures, checks;
+#include "shape_check.h"
 
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
-
-static int cmp_hit(const void *a, const void *b)
-{
-    double x = ((const Hit *)a)->t, y = ((const Hit *)b)->t;
-    return x < y ? -1 : x > y;
-}
-
-/* All hits of o along (org, dir) in (tmin, tmax), sorted; count returned. */
 static int hits(const Object *o, Vec3 org, Vec3 dir, double tmin, double tmax, Hit out[8])
 {
-    Hit buf[8];
-    HitList hl;
-    hitlist_init(&hl, buf, 8);
-    Ray r = {org, dir};
-    object_intersect(o, &r, tmin, tmax, &hl);
-    int n = hl.n < 8 ? hl.n : 8;
-    for (int i = 0; i < n; i++)
-        out[i] = hl.hits[i];
-    hitlist_free(&hl);
-    qsort(out, (size_t)n, sizeof *out, cmp_hit);
-    return n;
+    return collect_hits(o, org, dir, tmin, tmax, out, 8);
 }
 
 static int near(double a, double b, double rel) { return fabs(a - b) <= rel * fmax(1.0, fabs(b)); }
