@@ -16,27 +16,7 @@
 #define RAYS 200000
 #define RUNS 5
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static unsigned long long rs = 0x2545F4914F6CDD1Dull;
-static double rnd(void)
-{
-    rs ^= rs << 13;
-    rs ^= rs >> 7;
-    rs ^= rs << 17;
-    return (double)(rs >> 11) * (1.0 / 9007199254740992.0);
-}
-
-static int cmp_d(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
+#include "bench_util.h"
 
 /* Median ns per nearest-hit query over the fixed ray set. */
 static double time_queries(const Bvh *b, const Ray *rays)
@@ -58,6 +38,7 @@ static double time_queries(const Bvh *b, const Ray *rays)
 
 int main(void)
 {
+    rs = 0x2545F4914F6CDD1Dull; /* fixed seed */
     Ray *rays = malloc(RAYS * sizeof *rays);
     if (!rays)
         return 2;

@@ -19,27 +19,7 @@
 #include "accel/bvh.h"
 #include "scene/scene.h"
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static unsigned long long rs = 88172645463325252ull;
-static double rnd(void)
-{
-    rs ^= rs << 13;
-    rs ^= rs >> 7;
-    rs ^= rs << 17;
-    return (double)(rs >> 11) * (1.0 / 9007199254740992.0);
-}
-
-static int cmp_d(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
+#include "bench_util.h"
 
 static double median(double *v, int n)
 {
@@ -63,6 +43,7 @@ static void camera_ray(int x, int y, int w, int h, float o[3], float d[3])
 
 int main(int argc, char **argv)
 {
+    rs = 88172645463325252ull; /* fixed seed */
     int n = argc > 1 ? atoi(argv[1]) : 1000000;
     int w = argc > 3 ? atoi(argv[2]) : 640, h = argc > 3 ? atoi(argv[3]) : 480;
     int runs = argc > 4 ? atoi(argv[4]) : 5;

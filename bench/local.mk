@@ -47,7 +47,7 @@ bench: bench-parse
 EXTRA_PROGRAMS += bench/bvh_cross
 bench_bvh_cross_SOURCES = bench/bvh_cross.c
 bench_bvh_cross_LDADD = $(PT_LIBS)
-EXTRA_DIST += bench/run.sh bench/accuracy.sh bench/embree_cmp.c bench/scenes/glass_deep.pov
+EXTRA_DIST += bench/bench_util.h bench/run.sh bench/accuracy.sh bench/embree_cmp.c bench/scenes/glass_deep.pov
 bench/embree_cmp$(EXEEXT): $(srcdir)/bench/embree_cmp.c libpovtrace.a
 	$(CC) $(DEFS) $(AM_CPPFLAGS) $(CPPFLAGS) $(AM_CFLAGS) $(CFLAGS) -o $@ \
 		$(srcdir)/bench/embree_cmp.c $(PT_LIBS) -lembree3
