@@ -23,6 +23,13 @@ else
     status=1
 fi
 [ -x tests/conformance/table.sh ] && sh tests/conformance/table.sh build 2>/dev/null
+# The end of each failed test's log, so a failure seen only in CI can be read.
+for d in build build-asan; do
+    for trs in $(grep -l '^:test-result: \(FAIL\|ERROR\)' $(find "$d" -name '*.trs' 2>/dev/null) 2>/dev/null); do
+        echo "---- $d: ${trs%.trs}.log (last 40 lines)"
+        tail -n 40 "${trs%.trs}.log"
+    done
+done
 # Count results from the automake .trs files of both builds.
 sh scripts/count-results.sh build build-asan
 [ $status -eq 0 ]

@@ -1,28 +1,31 @@
 #!/bin/sh
 # tests/lang/compare.sh — lang tests: each tests/lang/NAME.pov prints values
 # with #debug; its output through povtrace's parser must equal POV-Ray
-# 3.7's, run now on the same file (skipped when povray is not installed).
+# 3.7's, recorded in reference/lang/NAME.txt by reference/make-lang-refs.sh
+# (tests/conformance/refs-current.sh checks those records are current).
 builddir=$(pwd)
 srcdir=${srcdir:-.}
 driver="$builddir/tests/unit/parse_driver"
-command -v povray >/dev/null 2>&1 || { echo "povray not installed"; exit 77; }
 [ -x "$driver" ] || { echo "no parse_driver"; exit 77; }
-tmp=${TMPDIR:-/tmp}/pt-lang.$$
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
 fail=0
+n=0
 for f in "$srcdir"/tests/lang/*.pov; do
     name=$(basename "$f" .pov)
-    # POV-Ray's messages: between the Parsing banner and its first
-    # warning/statistics line.
-    povray -D +W320 +H240 "+I$f" +O/dev/null 2>&1 |
-        sed -n '/^==== \[Parsing\.\.\.\]/,/Parse Warning\|^Parser Statistics\|Parse Error\|^---------/p' |
-        sed '1d;$d' > "$tmp.want"
-    "$driver" --messages-stdout "$f" > "$tmp.got" 2>&1
-    if cmp -s "$tmp.want" "$tmp.got"; then
-        echo "ok   $name ($(wc -l < "$tmp.want") lines equal to povray's)"
+    want="$srcdir/reference/lang/$name.txt"
+    n=$((n + 1))
+    if [ ! -f "$want" ]; then
+        echo "FAIL $name: no recorded POV-Ray output $want (run reference/make-lang-refs.sh)"
+        fail=$((fail + 1)); continue
+    fi
+    "$driver" --messages-stdout "$f" > "$tmp/got" 2>&1
+    if cmp -s "$want" "$tmp/got"; then
+        echo "ok   $name ($(wc -l < "$want") lines equal to povray's)"
     else
-        echo "FAIL $name: diff povray povtrace"; diff "$tmp.want" "$tmp.got" | head -20
+        echo "FAIL $name: diff povray povtrace"; diff "$want" "$tmp/got" | head -20
         fail=$((fail + 1))
     fi
 done
-rm -f "$tmp.want" "$tmp.got"
+echo "$((n - fail)) of $n lang tests equal povray's output"
 [ $fail -eq 0 ]

@@ -1,0 +1,38 @@
+#!/bin/sh
+# make-lang-refs.sh [--check] — records what POV-Ray 3.7 prints (#debug) for
+# each tests/lang/NAME.pov into reference/lang/NAME.txt; tests/lang/compare.sh
+# compares povtrace's parser output with these files, so `make check` does
+# not depend on a live POV-Ray run.  With --check, re-runs POV-Ray and fails
+# when a recorded file is stale.  Switches: -D +W320 +H240 +O/dev/null; the
+# messages kept are those between POV-Ray's "[Parsing...]" banner and its
+# first warning or statistics line.
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(dirname "$here")
+povray=${POVRAY:-povray}
+check=0
+[ "$1" = --check ] && { check=1; shift; }
+command -v "$povray" >/dev/null 2>&1 || { echo "make-lang-refs: $povray not installed"; exit 77; }
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+status=0
+pov_messages() {
+    (cd "$tmp" && "$povray" -D +W320 +H240 "+I$1" +O/dev/null 2>&1) |
+        sed -n '/^==== \[Parsing\.\.\.\]/,/Parse Warning\|^Parser Statistics\|Parse Error\|^---------/p' |
+        sed '1d;$d'
+}
+for f in "$top"/tests/lang/*.pov; do
+    name=$(basename "$f" .pov)
+    want="$here/lang/$name.txt"
+    pov_messages "$f" > "$tmp/$name.txt"
+    if [ $check -eq 1 ]; then
+        if cmp -s "$tmp/$name.txt" "$want"; then
+            echo "current $name"
+        else
+            echo "STALE $name: diff recorded povray-now"; diff "$want" "$tmp/$name.txt" | head -20
+            status=1
+        fi
+    else
+        cp "$tmp/$name.txt" "$want" && echo "wrote reference/lang/$name.txt ($(wc -l < "$want") lines)"
+    fi
+done
+exit $status
