@@ -1,8 +1,9 @@
 /* bvh.h — render stage (acceleration): a bounding volume hierarchy over
  * the scene's objects, built once before a render and read-only during it.
- * Works for any ObjectClass through the world boxes object_prepare() left
- * in Object.wbox; objects without a finite box (planes, inverses, infinite
- * CSG) are kept in a separate list that every query visits. */
+ * Works for any ObjectClass through object_world_box() (the tree keeps its
+ * own float copy of the boxes; objects carry none); objects without a
+ * finite box (planes, inverses, infinite CSG) are kept in a separate list
+ * that every query visits. */
 #ifndef PT_BVH_H
 #define PT_BVH_H
 
@@ -49,7 +50,7 @@ typedef struct Bvh {
  * the others force one or the other (tests, benchmarks). */
 typedef enum BvhMode { BVH_AUTO, BVH_FORCE_LIST, BVH_FORCE_TREE } BvhMode;
 
-/* Build over objs[0..n) (wbox already computed), using up to `threads`
+/* Build over objs[0..n) (each already object_prepare()d), using up to `threads`
  * threads (<= 0: one).  Binned SAH (Wald, "On fast construction of
  * SAH-based bounding volume hierarchies", IEEE RT 2007).  The object array
  * must outlive b (a list refers to it).  Returns false if memory ran out

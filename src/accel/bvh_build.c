@@ -297,19 +297,49 @@ static bool box_usable(const BBox *b)
            isfinite(b->lo.x + b->lo.y + b->lo.z + b->hi.x + b->hi.y + b->hi.z);
 }
 
+/* Store box w in the build record r, rounded outward to float. */
+static void ref_set(PrimRef *r, const BBox *w, uint32_t idx)
+{
+    float *f = r->b;
+    f[0] = round_down(w->lo.x);
+    f[1] = round_down(w->lo.y);
+    f[2] = round_down(w->lo.z);
+    f[3] = round_up(w->hi.x);
+    f[4] = round_up(w->hi.y);
+    f[5] = round_up(w->hi.z);
+    r->idx = idx;
+}
+
 bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
 {
     *b = (Bvh){0};
-    int nb = 0;
-    for (int i = 0; i < n; i++)
-        nb += box_usable(&objs[i]->wbox);
-    if (mode == BVH_FORCE_LIST || nb == 0 || (mode == BVH_AUTO && nb < BVH_MIN_OBJECTS)) {
+    if (mode == BVH_FORCE_LIST || n < (mode == BVH_AUTO ? BVH_MIN_OBJECTS : 1)) {
         b->flat = true;
         b->prims = (const Object **)objs;
         b->n_prims = n;
         return true;
     }
-    int nu = n - nb;
+    /* One pass over the world boxes: bounded objects fill ref from the
+     * front, the scene indices of the others from the back. */
+    Build bd = {0};
+    bd.ref = pt_malloc((size_t)n * sizeof *bd.ref);
+    if (!bd.ref)
+        return false;
+    int nb = 0, nu = 0;
+    for (int i = 0; i < n; i++) {
+        BBox w = object_world_box(objs[i]);
+        if (box_usable(&w))
+            ref_set(&bd.ref[nb++], &w, (uint32_t)i);
+        else
+            bd.ref[n - 1 - nu++].idx = (uint32_t)i;
+    }
+    if (nb == 0 || (mode == BVH_AUTO && nb < BVH_MIN_OBJECTS)) {
+        pt_free(bd.ref);
+        b->flat = true;
+        b->prims = (const Object **)objs;
+        b->n_prims = n;
+        return true;
+    }
     b->prims = pt_malloc((size_t)nb * sizeof *b->prims);
     b->order = pt_malloc((size_t)nb * sizeof *b->order);
     b->nodes = pt_malloc((size_t)(2 * nb) * sizeof *b->nodes);
@@ -317,29 +347,16 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
         b->unbounded = pt_malloc((size_t)nu * sizeof *b->unbounded);
         b->unb_order = pt_malloc((size_t)nu * sizeof *b->unb_order);
     }
-    Build bd = {.nodes = b->nodes};
-    bd.ref = pt_malloc((size_t)nb * sizeof *bd.ref);
-    if (!b->prims || !b->order || !b->nodes || !bd.ref || (nu && (!b->unbounded || !b->unb_order))) {
+    bd.nodes = b->nodes;
+    if (!b->prims || !b->order || !b->nodes || (nu && (!b->unbounded || !b->unb_order))) {
         pt_free(bd.ref);
         bvh_free(b);
         return false;
     }
-    int k = 0;
-    for (int i = 0; i < n; i++) {
-        const BBox *w = &objs[i]->wbox;
-        if (!box_usable(w)) {
-            b->unbounded[b->n_unbounded] = objs[i];
-            b->unb_order[b->n_unbounded++] = (uint32_t)i;
-            continue;
-        }
-        float *f = bd.ref[k].b;
-        f[0] = round_down(w->lo.x);
-        f[1] = round_down(w->lo.y);
-        f[2] = round_down(w->lo.z);
-        f[3] = round_up(w->hi.x);
-        f[4] = round_up(w->hi.y);
-        f[5] = round_up(w->hi.z);
-        bd.ref[k++].idx = (uint32_t)i; /* the scene index */
+    for (int u = 0; u < nu; u++) { /* scene order */
+        uint32_t i = bd.ref[n - 1 - u].idx;
+        b->unbounded[b->n_unbounded] = objs[i];
+        b->unb_order[b->n_unbounded++] = i;
     }
     for (int t = threads; t > 1; t >>= 1)
         bd.spawn_depth++;

@@ -9,7 +9,9 @@
 
 #define ARENA_BLOCK_MIN (64 * 1024) /* first blocks small: small scenes stay small */
 #define ARENA_BLOCK_MAX (8 * 1024 * 1024)
-#define ARENA_ALIGN 16
+/* Every scene record holds doubles and pointers, nothing wider, so 8 bytes
+ * suffice; 16 cost a 72-byte sphere 8 bytes of padding (10%). */
+#define ARENA_ALIGN 8
 
 struct ArenaBlock {
     ArenaBlock *next;

@@ -13,7 +13,9 @@ typedef struct Arena {
 } Arena;
 
 void arena_init(Arena *a);
-/* Zeroed memory aligned for any type, or NULL if out of memory. */
+/* Zeroed memory aligned to 8 bytes (enough for the doubles, pointers and
+ * integers scene records hold; not for long double or vector types), or
+ * NULL if out of memory. */
 void *arena_alloc(Arena *a, size_t size);
 /* Copy of `size` bytes at p, or NULL. */
 void *arena_dup(Arena *a, const void *p, size_t size);

@@ -33,8 +33,14 @@ Vec3 object_normal(const Hit *h, Vec3 p)
 
 void object_prepare(Object *o)
 {
+    if (o->cls->prepare)
+        o->cls->prepare(o);
+}
+
+BBox object_world_box(const Object *o)
+{
     BBox b = o->cls->bounds(o);
-    o->wbox = bbox_transform(&b, o->trans);
+    return bbox_transform(&b, o->trans);
 }
 
 static const Transform *compose_into(Arena *a, const Transform *cur, const Transform *t)

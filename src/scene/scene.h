@@ -138,6 +138,10 @@ typedef struct ObjectClass {
     Vec3 (*normal)(const struct Object *o, Vec3 p, const Hit *h);
     /* Object-space bounding box (bbox_infinite() if unbounded). */
     BBox (*bounds)(const struct Object *o);
+    /* Optional (NULL for most kinds): once per render, before any bounds()
+     * or intersect() call, finish what depends on the whole tree (CSG:
+     * inherited textures, its children's world boxes). */
+    void (*prepare)(struct Object *o);
     /* Bytes of the kind's struct (Object header first), for object_copy().
      * 0: the kind cannot be copied.  Data a kind points to must be
      * immutable after construction (it is shared between copies). */
@@ -153,14 +157,17 @@ enum {
     OBJ_DOUBLE_ILLUMINATE = 1u << 5
 };
 
-/* Common header of every object; kinds embed it first. */
+/* Common header of every object; kinds embed it first.  40 bytes on LP64:
+ * it is paid once per primitive (a million-sphere scene holds a million of
+ * them), so it holds only what every object needs.  World boxes are not
+ * kept here: object_world_box() computes one when asked (the BVH stores
+ * its own float copy; a Csg node keeps its children's). */
 typedef struct Object {
     const ObjectClass *cls;
     const Transform *trans;    /* object -> world; NULL = identity */
     const Texture *texture;    /* NULL: inherit / default */
     const Interior *interior;  /* NULL: default (ior 1) */
     unsigned flags;
-    BBox wbox;                 /* world bounds, filled by object_prepare() */
 } Object;
 
 /* Primitives (src/shapes/).  Each has a constructor that allocates in the
@@ -181,6 +188,7 @@ typedef struct Csg {
     Object base;
     CsgKind kind;
     Object **children;
+    BBox *boxes; /* children's world boxes (n of them), filled by object_prepare() */
     int n;
 } Csg;
 
@@ -200,8 +208,13 @@ int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
 bool object_inside(const Object *o, Vec3 world_p);
 /* World-space unit normal at the hit (not flipped toward the viewer). */
 Vec3 object_normal(const Hit *h, Vec3 world_p);
-/* Compute o->wbox (call after parsing, before rendering). */
+/* Finish an object for rendering (call once after parsing, before any
+ * bounds or intersection query): runs the kind's prepare method, which
+ * for CSG passes textures down and records the children's boxes. */
 void object_prepare(Object *o);
+/* World bounds of a prepared object: its kind's box under its transform
+ * (bbox_infinite() if unbounded). */
+BBox object_world_box(const Object *o);
 
 /* Apply a transform to an object (parser use): composes into o->trans,
  * pushing down into CSG children, and transforms the object's texture so

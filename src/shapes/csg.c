@@ -31,11 +31,11 @@
 
 /* The region a child occupies, for bounding: an inverted child fills
  * everything outside its surface, so it bounds nothing. */
-static BBox region_box(const Object *c)
+static BBox region_box(const Csg *c, int i)
 {
-    if (c->flags & OBJ_INVERSE)
+    if (c->children[i]->flags & OBJ_INVERSE)
         return bbox_infinite();
-    return c->wbox;
+    return c->boxes[i];
 }
 
 static BBox box_meet(BBox a, BBox b)
@@ -162,7 +162,7 @@ static bool ray_in_bounds(const Csg *c, const Ray *r, double tmin, double tmax)
         const Object *b = c->children[j];
         if (object_inside(b, r->o))
             continue;
-        if (!ray_meets_box(&b->wbox, r, tmin, tmax))
+        if (!ray_meets_box(&c->boxes[j], r, tmin, tmax))
             return false;
         hitlist_init(&hl, buf, 8);
         int k = object_intersect(b, r, tmin, tmax, &hl);
@@ -186,7 +186,7 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
         return 0;
     for (int i = 0; i < last; i++) {
         const Object *ch = c->children[i];
-        if (!ray_meets_box(&ch->wbox, r, tmin, tmax))
+        if (!ray_meets_box(&c->boxes[i], r, tmin, tmax))
             continue;
         int start = out->n;
         object_intersect(ch, r, tmin, tmax, out);
@@ -240,18 +240,19 @@ static Vec3 csg_normal(const Object *o, Vec3 p, const Hit *h)
     return v3_norm(p);
 }
 
-/* Contract: the node's world box (its transform is always NULL).  As side
- * effects, run once per render by object_prepare() on the root, top-down:
- *  - POV-Ray's post-processing of compound objects: a child without a
- *    texture (or interior) takes the node's, and no_shadow is inherited
- *    (the shadow feeler tests each hit's leaf).  POV-Ray does this when the
- *    finished top-level object enters the scene, not when a CSG is
- *    declared, so `object { Declared pigment { ... } }` still reaches the
- *    untextured children (measured); doing it here has the same effect;
- *  - every child's wbox is filled, so csg_intersect can cull by box. */
-static BBox csg_bounds(const Object *o)
+/* Contract: POV-Ray's post-processing of compound objects, run once per
+ * render by object_prepare() on the root, top-down:
+ *  - a child without a texture (or interior) takes the node's, and
+ *    no_shadow is inherited (the shadow feeler tests each hit's leaf).
+ *    POV-Ray does this when the finished top-level object enters the
+ *    scene, not when a CSG is declared, so `object { Declared pigment
+ *    { ... } }` still reaches the untextured children (measured); doing it
+ *    here has the same effect;
+ *  - every child is prepared and its world box recorded in c->boxes, so
+ *    csg_intersect can cull by box and csg_bounds can join them. */
+static void csg_prepare(Object *o)
 {
-    Csg *c = (Csg *)o; /* the tree is still being set up: see above */
+    Csg *c = (Csg *)o;
     for (int i = 0; i < c->n; i++) {
         Object *ch = c->children[i];
         if (!ch->texture)
@@ -260,40 +261,48 @@ static BBox csg_bounds(const Object *o)
             ch->interior = o->interior;
         ch->flags |= o->flags & (unsigned)OBJ_NO_SHADOW;
         object_prepare(ch);
+        c->boxes[i] = object_world_box(ch);
     }
+}
+
+/* Contract: the node's world box (its transform is always NULL), from the
+ * children's boxes csg_prepare() recorded. */
+static BBox csg_bounds(const Object *o)
+{
+    const Csg *c = (const Csg *)o;
     if (c->n == 0) {
         BBox e = {v3(0, 0, 0), v3(0, 0, 0)};
         return e;
     }
-    BBox b = c->children[0]->wbox;
+    BBox b = c->boxes[0];
     switch (c->kind) {
     case CSG_UNION:
     case CSG_MERGE:
         for (int i = 1; i < c->n; i++)
-            b = box_join(b, c->children[i]->wbox);
+            b = box_join(b, c->boxes[i]);
         break;
     case CSG_INTERSECTION:
         /* The surface lies on some child and inside every other child. */
-        b = region_box(c->children[0]);
+        b = region_box(c, 0);
         for (int i = 1; i < c->n; i++)
-            b = box_meet(b, region_box(c->children[i]));
+            b = box_meet(b, region_box(c, i));
         if (bbox_is_infinite(&b)) {
-            b = c->children[0]->wbox;
+            b = c->boxes[0];
             for (int i = 1; i < c->n; i++)
-                b = box_join(b, c->children[i]->wbox);
+                b = box_join(b, c->boxes[i]);
         }
         break;
     case CSG_DIFFERENCE:
-        b = region_box(c->children[0]);
+        b = region_box(c, 0);
         if (bbox_is_infinite(&b)) {
             for (int i = 1; i < c->n; i++)
-                b = box_join(b, c->children[i]->wbox);
+                b = box_join(b, c->boxes[i]);
         }
         break;
     case CSG_CLIP:
     case CSG_BOUND:
         for (int i = 1; i < c->n; i++)
-            b = box_meet(b, region_box(c->children[i]));
+            b = box_meet(b, region_box(c, i));
         break;
     }
     /* An empty meet stays a valid (degenerate) box that no ray meets. */
@@ -311,6 +320,7 @@ const ObjectClass csg_class = {
     .inside = csg_inside,
     .normal = csg_normal,
     .bounds = csg_bounds,
+    .prepare = csg_prepare,
     .size = sizeof(Csg),
 };
 
@@ -323,7 +333,8 @@ Object *csg_new(Arena *a, CsgKind kind, Object *const *children, int n)
     c->kind = kind;
     if (n > 0) {
         c->children = arena_dup(a, children, (size_t)n * sizeof *children);
-        if (!c->children)
+        c->boxes = arena_alloc(a, (size_t)n * sizeof *c->boxes);
+        if (!c->children || !c->boxes)
             return NULL;
     }
     c->n = n;
@@ -341,7 +352,8 @@ Object *object_copy(Arena *a, const Object *o)
     if (c->n == 0)
         return n;
     Object **kids = arena_alloc(a, (size_t)c->n * sizeof *kids);
-    if (!kids)
+    c->boxes = arena_dup(a, c->boxes, (size_t)c->n * sizeof *c->boxes);
+    if (!kids || !c->boxes)
         return NULL;
     for (int i = 0; i < c->n; i++) {
         kids[i] = object_copy(a, c->children[i]);

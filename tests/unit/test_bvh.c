@@ -152,12 +152,14 @@ static void compare(const char *name, Object **objs, int n, int nrays, double sp
         Ray r = {rnd_vec(-1.5 * spread, 1.5 * spread), rnd_dir()};
         if (n > 0 && k % 5 == 0) {
             /* Start on a face plane of an object's box. */
-            const BBox *b = &objs[(int)(rnd() * n)]->wbox;
+            BBox w = object_world_box(objs[(int)(rnd() * n)]);
+            const BBox *b = &w;
             if (!bbox_is_infinite(b))
                 r.o.x = rnd() < 0.5 ? b->lo.x : b->hi.x;
         } else if (n > 0 && k % 5 == 1) {
             /* Aim at a random bounded object's box centre. */
-            const BBox *b = &objs[(int)(rnd() * n)]->wbox;
+            BBox w = object_world_box(objs[(int)(rnd() * n)]);
+            const BBox *b = &w;
             if (!bbox_is_infinite(b))
                 r.d = v3_norm(v3_sub(v3_scale(v3_add(b->lo, b->hi), 0.5), r.o));
         }

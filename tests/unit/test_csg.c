@@ -137,7 +137,8 @@ int main(void)
     object_prepare(ut);
     k = hits(ut, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
     check(k == 4 && near(h[0].t, 13.5) && near(h[3].t, 16.5), "translated union hits");
-    check(near(ut->wbox.lo.x, 8.5) && near(ut->wbox.hi.x, 11.5), "translated union world box");
+    BBox utb = object_world_box(ut);
+    check(near(utb.lo.x, 8.5) && near(utb.hi.x, 11.5), "translated union world box");
 
     /* Culling: a ray that misses both children's boxes gets no hits. */
     k = hits(u, v3(-5, 3, 0), v3(1, 0, 0), 0, 1e30, h);
@@ -168,7 +169,8 @@ int main(void)
     Object *far = sphere_new(&ar, v3(50, 0, 0), 1);
     Object *empty = csg2(&ar, CSG_INTERSECTION, A, far);
     object_prepare(empty);
-    check(empty->wbox.lo.x > empty->wbox.hi.x, "disjoint intersection has an empty box");
+    BBox eb = object_world_box(empty);
+    check(eb.lo.x > eb.hi.x, "disjoint intersection has an empty box");
     k = hits(empty, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
     check(k == 0, "disjoint intersection: no hits");
 

@@ -86,8 +86,9 @@ static void test_sphere(Arena *a)
     check(object_inside(e, v3(11.5, 0, 0)) && !object_inside(e, v3(10, 1.5, 0)), "sphere: transformed inside");
     BBox b = e->cls->bounds(e);
     object_prepare(e);
-    check(veq(b.lo, v3(-1, -1, -1), 0) && veq(e->wbox.lo, v3(8, -1, -1), 1e-15) &&
-              veq(e->wbox.hi, v3(12, 1, 1), 1e-15), "sphere: bounds");
+    BBox w = object_world_box(e);
+    check(veq(b.lo, v3(-1, -1, -1), 0) && veq(w.lo, v3(8, -1, -1), 1e-15) &&
+              veq(w.hi, v3(12, 1, 1), 1e-15), "sphere: bounds");
 }
 
 static void test_plane(Arena *a)
