@@ -15,9 +15,11 @@
  *         [uv_indices '{' COUNT { ',' <i,j,k> } '}']
  *         [inside_vector VECTOR] { MODIFIER } '}'
  * Without normal_indices a mesh2 with as many normals as vertices uses the
- * vertex indices for the normals (POV-Ray's rule).  Not used yet (parsed
- * and checked only): uv vectors and indices, per-triangle textures (every
- * triangle takes the mesh's texture), hierarchy (the BVH is always built). */
+ * vertex indices for the normals (POV-Ray's rule).  A triangle's own
+ * texture (mesh) or texture indices (mesh2: one, or three blended across
+ * the triangle by barycentric weights) win over the mesh's texture.  Not
+ * used yet (parsed and checked only): uv vectors and indices, hierarchy
+ * (the BVH is always built). */
 #include "lang/mesh.h"
 
 #include "shapes/mesh.h"
@@ -65,8 +67,42 @@ static void skip_uv_vectors(Parser *P)
     }
 }
 
+/* The textures of a mesh's triangles being collected: distinct textures
+ * (by pointer) and one set per textured triangle. */
+typedef struct TexGrow {
+    Grow tex, set;
+} TexGrow;
+
+/* A triangle's texture with the #default in force filled in where it
+ * still has the built-in pigment or finish (as an object's own texture
+ * gets it, items.c).  Measured on POV-Ray 3.7: PyMOL's texture_list
+ * entries give only a pigment and take the #default finish. */
+static const Texture *tex_defaults(Parser *P, const Texture *t)
+{
+    const Texture *d = P->def_texture;
+    if (!d || (t->pigment != &pigment_default && t->finish != &finish_default))
+        return t;
+    Texture *n = lang_alloc(P, sizeof *n);
+    *n = *t;
+    if (n->pigment == &pigment_default)
+        n->pigment = d->pigment;
+    if (n->finish == &finish_default)
+        n->finish = d->finish;
+    return n;
+}
+
+static int32_t tex_index(Parser *P, TexGrow *g, const Texture *t)
+{
+    const Texture **all = g->tex.p;
+    for (size_t i = g->tex.n; i-- > 0;)
+        if (all[i] == t)
+            return (int32_t)i;
+    *(const Texture **)grow_push(P, &g->tex) = t;
+    return (int32_t)(g->tex.n - 1);
+}
+
 /* A triangle of a mesh: flat (n = 0) or smooth. */
-static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, bool smooth)
+static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, TexGrow *gx, bool smooth)
 {
     Token open = P->tok;
     lang_expect(P, '{');
@@ -82,8 +118,9 @@ static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, bool smooth)
     }
     if (lang_accept(P, TOK_UV_VECTORS))
         skip_uv_vectors(P);
+    const Texture *tx = NULL;
     if (lang_test(P, TOK_TEXTURE))
-        (void)tex_parse_texture(P); /* per-triangle textures: not used yet */
+        tx = tex_defaults(P, tex_parse_texture(P));
     lang_expect_close(P, '}', smooth ? "smooth_triangle" : "triangle", &open);
     MeshTri *t = grow_push(P, gt);
     int base = (int)gv->n;
@@ -101,22 +138,31 @@ static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, bool smooth)
         }
     }
     t->tex = -1;
+    if (tx) {
+        int32_t *set = grow_push(P, &gx->set);
+        set[0] = tex_index(P, gx, tx);
+        set[1] = set[2] = -1;
+        t->tex = (int32_t)(gx->set.n - 1);
+    }
 }
 
 static Object *parse_mesh(Parser *P, Mesh **mp)
 {
     Grow gv = {NULL, 0, 0, sizeof(Vec3)}, gn = {NULL, 0, 0, sizeof(Vec3)},
          gt = {NULL, 0, 0, sizeof(MeshTri)};
+    TexGrow gx = {{NULL, 0, 0, sizeof(const Texture *)}, {NULL, 0, 0, 3 * sizeof(int32_t)}};
     while (lang_test(P, TOK_TRIANGLE) || lang_test(P, TOK_SMOOTH_TRIANGLE)) {
         bool smooth = lang_test(P, TOK_SMOOTH_TRIANGLE);
         lang_advance(P);
-        mesh_triangle(P, &gv, &gn, &gt, smooth);
+        mesh_triangle(P, &gv, &gn, &gt, &gx, smooth);
     }
     int nv = (int)gv.n, nn = (int)gn.n, nt = (int)gt.n;
     Vec3 *v = grow_finish(P, &gv);
     Vec3 *n = grow_finish(P, &gn);
     MeshTri *t = grow_finish(P, &gt);
-    Object *o = mesh_new(&P->scene->arena, v, nv, n, nn, t, nt, NULL, 0);
+    MeshTextures mt = {grow_finish(P, &gx.tex), (int)gx.tex.n, grow_finish(P, &gx.set),
+                       (int)gx.set.n};
+    Object *o = mesh_new(&P->scene->arena, v, nv, n, nn, t, nt, &mt);
     if (!o)
         lang_nomem(P);
     *mp = (Mesh *)o;
@@ -145,6 +191,7 @@ static Vec3 *vector_block(Parser *P, const char *what, int *count)
         lang_accept(P, ',');
         v[i] = expr_vector(P);
     }
+    lang_accept(P, ','); /* a trailing comma (VTK writes one) */
     lang_expect_close(P, '}', what, &open);
     *count = c;
     return v;
@@ -174,22 +221,36 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
     }
     if (lang_accept(P, TOK_UV_VECTORS))
         (void)vector_block(P, "uv_vectors", &nuv);
+    const Texture **texl = NULL;
     if (lang_accept(P, TOK_TEXTURE_LIST)) {
         Token open = P->tok;
         ntex = block_count(P, "texture_list");
+        texl = arena_alloc(a, (size_t)(ntex ? ntex : 1) * sizeof *texl);
+        if (!texl)
+            lang_nomem(P);
         for (int i = 0; i < ntex; i++) {
             lang_accept(P, ',');
-            (void)tex_parse_texture(P);
+            if (!lang_test(P, TOK_TEXTURE)) {
+                char b[128];
+                lang_error(P, "texture_list has %d entries but entry %d is %s", ntex, i + 1,
+                           lang_describe(&P->tok, b, sizeof b));
+            }
+            texl[i] = tex_defaults(P, tex_parse_texture(P));
         }
+        lang_accept(P, ',');
         lang_expect_close(P, '}', "texture_list", &open);
     }
+    int32_t(*sets)[3] = NULL;
+    int nsets = 0;
     if (!lang_accept(P, TOK_FACE_INDICES))
         lang_error(P, "mesh2 needs face_indices");
     {
         Token open = P->tok;
         nt = block_count(P, "face_indices");
         t = arena_alloc(a, (size_t)(nt ? nt : 1) * sizeof *t);
-        if (!t)
+        if (ntex)
+            sets = arena_alloc(a, (size_t)(nt ? nt : 1) * sizeof *sets);
+        if (!t || (ntex && !sets))
             lang_nomem(P);
         for (int i = 0; i < nt; i++) {
             lang_accept(P, ',');
@@ -200,15 +261,30 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
             t[i].v[2] = check_index(P, &at, f.z, nv, "vertex");
             t[i].n[0] = t[i].n[1] = t[i].n[2] = -1;
             t[i].tex = -1;
-            for (int k = 0; k < 3 && lang_test(P, ','); k++) {
+            int32_t ti[3];
+            int k = 0;
+            Token tt = at;
+            for (; k < 3 && lang_test(P, ','); k++) {
                 lang_advance(P);
                 if (lang_test(P, '<') || lang_test(P, '}'))
                     break; /* the comma separated faces */
-                Token tt = P->tok;
-                double ti = expr_float(P);
-                t[i].tex = check_index(P, &tt, ti, ntex, "texture");
+                tt = P->tok;
+                if (!ntex)
+                    lang_error(P, "face_indices gives a texture index but there is no "
+                                  "texture_list");
+                ti[k] = check_index(P, &tt, expr_float(P), ntex, "texture");
+            }
+            if (k == 2)
+                lang_error_at(P, &tt, PT_ERR_PARSE,
+                              "face_indices entry has 2 texture indices (1 or 3 expected)");
+            if (k) {
+                sets[nsets][0] = ti[0];
+                sets[nsets][1] = k == 3 ? ti[1] : -1;
+                sets[nsets][2] = k == 3 ? ti[2] : -1;
+                t[i].tex = nsets++;
             }
         }
+        lang_accept(P, ',');
         lang_expect_close(P, '}', "face_indices", &open);
     }
     bool have_ni = false;
@@ -226,6 +302,7 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
             t[i].n[1] = check_index(P, &at, f.y, nn, "normal");
             t[i].n[2] = check_index(P, &at, f.z, nn, "normal");
         }
+        lang_accept(P, ',');
         lang_expect_close(P, '}', "normal_indices", &open);
         have_ni = true;
     }
@@ -240,6 +317,7 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
             lang_accept(P, ',');
             (void)expr_vector(P);
         }
+        lang_accept(P, ',');
         lang_expect_close(P, '}', "uv_indices", &open);
     }
     /* A smooth triangle whose normals are all zero is drawn flat. */
@@ -247,7 +325,8 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
         if (t[i].n[0] >= 0 && v3_len(n[t[i].n[0]]) == 0.0 && v3_len(n[t[i].n[1]]) == 0.0 &&
             v3_len(n[t[i].n[2]]) == 0.0)
             t[i].n[0] = t[i].n[1] = t[i].n[2] = -1;
-    Object *o = mesh_new(a, v, nv, n, nn, t, nt, NULL, 0);
+    MeshTextures mt = {texl, ntex, (const int32_t(*)[3])sets, nsets};
+    Object *o = mesh_new(a, v, nv, n, nn, t, nt, &mt);
     if (!o)
         lang_nomem(P);
     *mp = (Mesh *)o;

@@ -85,6 +85,21 @@ bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, dou
 
 /* Colour of the pigment of object o at world point p (filter, transmit). */
 Colour render_pigment_at(const Object *o, Vec3 p);
+/* Colour of texture tx's pigment at point p (in the texture's space). */
+Colour render_texture_pigment(const Texture *tx, Vec3 p);
+
+/* One of the textures a hit shows: the texture (never NULL), its pigment
+ * colour at the hit and its weight. */
+typedef struct SurfaceTex {
+    const Texture *tx;
+    Colour pc;
+    double w;
+} SurfaceTex;
+
+/* The textures at hit h, world point p: 1 to OBJ_HIT_TEXTURES entries
+ * (more than one where the object blends textures, ObjectClass.hit_textures),
+ * weights summing to 1.  Returns the count. */
+int render_hit_surface(const Hit *h, Vec3 p, SurfaceTex *out);
 
 /* Light reaching world point p from light l through the scene, filtered by
  * transparent objects (shadow feeler); zero if blocked.  `ldir` and `ldist`

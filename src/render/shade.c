@@ -37,15 +37,39 @@ static Colour pigment_eval(const Pigment *pg, Vec3 p)
     }
 }
 
-Colour render_pigment_at(const Object *o, Vec3 p)
+Colour render_texture_pigment(const Texture *tx, Vec3 p)
 {
-    const Texture *tx = o->texture ? o->texture : &texture_default;
     const Pigment *pg = tx->pigment ? tx->pigment : &pigment_default;
     if (pg->kind == PIG_SOLID && !pg->trans)
         return pg->colour;
     if (tx->trans)
         p = matrix_point(&tx->trans->inv, p);
     return pigment_eval(pg, p);
+}
+
+Colour render_pigment_at(const Object *o, Vec3 p)
+{
+    return render_texture_pigment(o->texture ? o->texture : &texture_default, p);
+}
+
+int render_hit_surface(const Hit *h, Vec3 p, SurfaceTex *out)
+{
+    const Object *o = h->obj;
+    const Texture *own = o->texture ? o->texture : &texture_default;
+    const Texture *tx[OBJ_HIT_TEXTURES];
+    double w[OBJ_HIT_TEXTURES];
+    int k = o->cls->hit_textures ? o->cls->hit_textures(o, h, tx, w) : 0;
+    if (k <= 0) {
+        out[0] = (SurfaceTex){own, render_texture_pigment(own, p), 1.0};
+        return 1;
+    }
+    /* Textures of the hook live in object space. */
+    Vec3 lp = o->trans ? matrix_point(&o->trans->inv, p) : p;
+    for (int i = 0; i < k; i++) {
+        const Texture *t = tx[i] ? tx[i] : own;
+        out[i] = (SurfaceTex){t, render_texture_pigment(t, tx[i] ? lp : p), w[i]};
+    }
+    return k;
 }
 
 void render_light_vector(const Light *l, Vec3 p, Vec3 *ldir, double *ldist)
@@ -108,14 +132,26 @@ static bool feeler_visit(void *vf, const Object *o)
         if (f->hl.hits[k].obj->flags & OBJ_NO_SHADOW)
             continue;
         Vec3 q = v3_madd(f->r->o, f->r->d, f->hl.hits[k].t);
-        Colour c = render_pigment_at(f->hl.hits[k].obj, q);
-        if (c.f == 0.0 && c.t == 0.0) {
+        SurfaceTex st[OBJ_HIT_TEXTURES];
+        int ns = render_hit_surface(&f->hl.hits[k], q, st);
+        /* Several textures (a mesh triangle's per-vertex ones): the
+         * weighted mean of their filters, as each is shaded on its own. */
+        Rgb pass = rgb(0, 0, 0);
+        bool opaque = true;
+        for (int i = 0; i < ns; i++) {
+            Colour c = st[i].pc;
+            if (c.f != 0.0 || c.t != 0.0)
+                opaque = false;
+            pass = rgb_add(pass, rgb_scale(rgb(c.f * c.r + c.t, c.f * c.g + c.t,
+                                               c.f * c.b + c.t), st[i].w));
+        }
+        if (opaque) {
             f->lc = rgb(0, 0, 0);
             if (f->blocker)
                 *f->blocker = o;
             return true;
         }
-        f->lc = rgb_mul(f->lc, rgb(c.f * c.r + c.t, c.f * c.g + c.t, c.f * c.b + c.t));
+        f->lc = rgb_mul(f->lc, pass);
         if (rgb_max(f->lc) <= 0.0)
             return true;
     }

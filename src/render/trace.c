@@ -16,6 +16,7 @@
 #include "render/render.h"
 
 #include <float.h>
+#include <string.h>
 
 bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                     unsigned skip_flags, Hit *out)
@@ -173,31 +174,18 @@ double render_ray_tmin(Vec3 p, double tparent)
     return RENDER_TMIN_REL * s;
 }
 
-Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
-                 int level, double weight, const MediumStack *media, unsigned skip_flags,
-                 double *trans)
+/* The colour of one texture at a surface point: local lighting, then the
+ * reflected and transmitted rays (see the top of the file).  r is the
+ * arriving ray, o the object hit at p with normal n (towards the viewer),
+ * tx and pc its texture and pigment colour there; *trans as render_trace. */
+static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r,
+                         const Object *o, Vec3 p, Vec3 n, double cosv, double tnext,
+                         const Texture *tx, Colour pc, int level, double weight,
+                         const MediumStack *media, unsigned skip_flags, double *trans)
 {
     const Scene *s = ctx->scene;
-    cnt->rays++;
-    Hit h;
-    if (!render_nearest(ctx, cnt, r, tmin, skip_flags, &h)) {
-        /* Premultiplied by alpha, as pt_render's buffer is (povtrace.h). */
-        *trans = s->background.t;
-        return rgb_scale(colour_rgb(s->background), 1.0 - s->background.t);
-    }
     *trans = 0.0;
-    const Object *o = h.obj;
-    Vec3 p = v3_madd(r->o, r->d, h.t);
-    Vec3 n = object_normal(&h, p);
-    bool entering = v3_dot(n, r->d) < 0.0;
-    if (!entering)
-        n = v3_neg(n);
-    double cosv = -v3_dot(n, r->d);
-    double tnext = render_ray_tmin(p, h.t);
-
-    const Texture *tx = o->texture ? o->texture : &texture_default;
     const Finish *fn = tx->finish ? tx->finish : &finish_default;
-    Colour pc = render_pigment_at(o, p);
     Rgb prgb = colour_rgb(pc);
     double opacity = 1.0 - pc.f - pc.t;
 
@@ -268,6 +256,74 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double
             col = rgb_add(col, rgb_mul(tf, tc));
             *trans = grey(tf) * tt;
         }
+    }
+    return col;
+}
+
+/* Two surface textures shade alike when only their solid colour
+ * differs: every term is then linear in the pigment's rgb, so one shading
+ * of the weighted colour equals the weighted sum of the shadings. */
+static bool surface_blendable(const SurfaceTex *st, int n)
+{
+    for (int i = 1; i < n; i++) {
+        const Finish *a = st[0].tx->finish ? st[0].tx->finish : &finish_default;
+        const Finish *b = st[i].tx->finish ? st[i].tx->finish : &finish_default;
+        if (a != b && memcmp(a, b, sizeof *a) != 0)
+            return false;
+        if (st[i].pc.f != st[0].pc.f || st[i].pc.t != st[0].pc.t)
+            return false;
+    }
+    return true;
+}
+
+Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                 int level, double weight, const MediumStack *media, unsigned skip_flags,
+                 double *trans)
+{
+    const Scene *s = ctx->scene;
+    cnt->rays++;
+    Hit h;
+    if (!render_nearest(ctx, cnt, r, tmin, skip_flags, &h)) {
+        /* Premultiplied by alpha, as pt_render's buffer is (povtrace.h). */
+        *trans = s->background.t;
+        return rgb_scale(colour_rgb(s->background), 1.0 - s->background.t);
+    }
+    const Object *o = h.obj;
+    Vec3 p = v3_madd(r->o, r->d, h.t);
+    Vec3 n = object_normal(&h, p);
+    bool entering = v3_dot(n, r->d) < 0.0;
+    if (!entering)
+        n = v3_neg(n);
+    double cosv = -v3_dot(n, r->d);
+    double tnext = render_ray_tmin(p, h.t);
+
+    SurfaceTex st[OBJ_HIT_TEXTURES];
+    int ns = render_hit_surface(&h, p, st);
+    if (ns == 1 || surface_blendable(st, ns)) {
+        Colour pc = st[0].pc;
+        if (ns > 1) {
+            pc.r = pc.g = pc.b = 0.0;
+            for (int i = 0; i < ns; i++) {
+                pc.r += st[i].w * st[i].pc.r;
+                pc.g += st[i].w * st[i].pc.g;
+                pc.b += st[i].w * st[i].pc.b;
+            }
+        }
+        return trace_surface(ctx, cnt, r, o, p, n, cosv, tnext, st[0].tx, pc, level, weight,
+                             media, skip_flags, trans);
+    }
+    /* Textures that differ in more than colour: each is shaded on its own
+     * and the results are weighted (measured on POV-Ray 3.7: per-vertex
+     * textures of diffuse 1, diffuse .2 and ambient .5 give at weights
+     * (.1, .05, .85) exactly .1, .01 and .425 of their three colours). */
+    Rgb col = rgb(0, 0, 0);
+    *trans = 0.0;
+    for (int i = 0; i < ns; i++) {
+        double ti;
+        Rgb ci = trace_surface(ctx, cnt, r, o, p, n, cosv, tnext, st[i].tx, st[i].pc, level,
+                               weight * st[i].w, media, skip_flags, &ti);
+        col = rgb_add(col, rgb_scale(ci, st[i].w));
+        *trans += st[i].w * ti;
     }
     return col;
 }

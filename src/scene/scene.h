@@ -146,7 +146,18 @@ typedef struct ObjectClass {
      * 0: the kind cannot be copied.  Data a kind points to must be
      * immutable after construction (it is shared between copies). */
     size_t size;
+    /* Optional (NULL: o->texture everywhere).  For surfaces whose texture
+     * varies over them (mesh triangles with their own textures): fill
+     * tx[0..k) and weights w[0..k) summing to 1 for hit h, k at most
+     * OBJ_HIT_TEXTURES, and return k; 0 means o->texture.  A returned
+     * texture is defined in object space (the caller evaluates it at the
+     * object-space point); a NULL entry stands for o->texture. */
+    int (*hit_textures)(const struct Object *o, const Hit *h, const struct Texture **tx,
+                        double *w);
 } ObjectClass;
+
+/* Most textures one hit blends (a mesh triangle with one per vertex). */
+#define OBJ_HIT_TEXTURES 3
 
 enum {
     OBJ_NO_SHADOW = 1u << 0,

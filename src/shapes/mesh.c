@@ -3,9 +3,12 @@
  * indices is smooth (its normal the barycentric blend of its unit vertex
  * normals, as smooth_triangle), else flat.  Hit.face is the triangle's
  * index in Mesh.tri, Hit.u and Hit.v its barycentric weights of vertices 1
- * and 2.  With an inside_vector a point is inside when the ray from it
- * along that vector crosses the mesh an odd number of times (POV-Ray's
- * rule for closed meshes); without one nothing is inside. */
+ * and 2.  A triangle with its own texture set (Mesh.tex) gives the
+ * renderer its texture, or its three vertex textures and the hit's
+ * barycentric weights (hit_textures).  With an inside_vector a point is
+ * inside when the ray from it along that vector crosses the mesh an odd
+ * number of times (POV-Ray's rule for closed meshes); without one nothing
+ * is inside. */
 #include "shapes/mesh.h"
 
 #include "scene/arena.h"
@@ -46,6 +49,28 @@ static Vec3 mesh_normal(const Object *o, Vec3 p, const Hit *h)
     return v3_dot(n, n) > 0.0 ? n : face;
 }
 
+/* The textures of the hit triangle, if it has its own: one, or the three
+ * of its vertices weighted by the barycentric weights of the hit. */
+static int mesh_hit_textures(const Object *o, const Hit *h, const Texture **tx, double *w)
+{
+    const Mesh *m = (const Mesh *)o;
+    int s = m->tri[h->face].tex;
+    if (s < 0)
+        return 0;
+    const int32_t *set = m->tex.set[s];
+    if (set[1] < 0) {
+        tx[0] = m->tex.tex[set[0]];
+        w[0] = 1.0;
+        return 1;
+    }
+    w[0] = 1.0 - h->u - h->v;
+    w[1] = h->u;
+    w[2] = h->v;
+    for (int k = 0; k < 3; k++)
+        tx[k] = m->tex.tex[set[k]];
+    return 3;
+}
+
 static BBox mesh_bounds(const Object *o) { return ((const Mesh *)o)->box; }
 
 const ObjectClass mesh_class = {
@@ -55,10 +80,11 @@ const ObjectClass mesh_class = {
     .normal = mesh_normal,
     .bounds = mesh_bounds,
     .size = sizeof(Mesh),
+    .hit_textures = mesh_hit_textures,
 };
 
 Object *mesh_new(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri *tri,
-                 int ntri, const Texture **textures, int ntex)
+                 int ntri, const MeshTextures *tex)
 {
     Mesh *m = arena_alloc(a, sizeof *m);
     if (!m)
@@ -71,8 +97,8 @@ Object *mesh_new(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri
     m->nn = nn;
     m->tri = tri;
     m->ntri = ntri;
-    m->textures = textures;
-    m->ntex = ntex;
+    if (tex)
+        m->tex = *tex;
     if (!mesh_bvh_build(a, m))
         return NULL;
     if (m->bvh.n_nodes) {

@@ -9,7 +9,7 @@
 #include "scene/scene.h"
 
 /* One triangle: vertex indices, normal indices (n[0] < 0: flat), texture
- * index into Mesh.textures (-1: the mesh's own texture). */
+ * set index into MeshTextures.set (-1: the mesh's own texture). */
 typedef struct MeshTri {
     int32_t v[3];
     int32_t n[3];
@@ -32,14 +32,23 @@ typedef struct MeshBvh {
 /* Largest triangles per BVH leaf. */
 #define MESH_BVH_LEAF 4
 
+/* The triangles' own textures, defined in the mesh's object space: a
+ * triangle's texture set is one texture (set[1] < 0) or one per vertex,
+ * blended by the hit's barycentric weights; entries index tex[]. */
+typedef struct MeshTextures {
+    const Texture **tex;
+    int ntex;
+    const int32_t (*set)[3];
+    int nset;
+} MeshTextures;
+
 typedef struct Mesh {
     Object base;
-    int nv, nn, ntri, ntex;
+    int nv, nn, ntri;
     const Vec3 *v;        /* vertices */
     const Vec3 *n;        /* unit normals */
     MeshTri *tri;         /* in BVH leaf order */
-    const Texture **textures; /* per-triangle textures (mesh: one per distinct texture) */
-    Object **parts;       /* ntex view objects: a hit on a textured triangle names one */
+    MeshTextures tex;     /* triangles' own textures (none: tex.nset 0) */
     bool has_inside;
     Vec3 inside_vector;
     MeshBvh bvh;
@@ -48,11 +57,13 @@ typedef struct Mesh {
 
 extern const ObjectClass mesh_class;
 
-/* Build the mesh (arrays are kept by pointer; tri is reordered). NULL if
- * out of memory.  Triangles with an index out of range must have been
- * rejected by the caller. Degenerate triangles are never hit. */
+/* Build the mesh (arrays are kept by pointer, tex copied, tri reordered;
+ * tex NULL: no triangle textures). NULL if out of memory.  Triangles with
+ * an index out of range (vertex, normal, texture set, and the sets'
+ * texture indices) must have been rejected by the caller.  Degenerate
+ * triangles are never hit. */
 Object *mesh_new(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri *tri,
-                 int ntri, const Texture **textures, int ntex);
+                 int ntri, const MeshTextures *tex);
 
 /* BVH over the triangles (mesh_bvh.c); reorders m->tri.  False if out of
  * memory. */

@@ -24,6 +24,7 @@ CONFORMANCE_SCENES = \
 	scenes/gamma_default.pov \
 	scenes/lights.pov \
 	scenes/max_trace_level.pov \
+	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
 	scenes/phong.pov \
 	scenes/reflection.pov \

@@ -104,7 +104,7 @@ int main(void)
     MeshTri *t0 = malloc((size_t)nt * sizeof *t0);
     for (int i = 0; i < nt; i++)
         t0[i] = t[i];
-    Object *m = mesh_new(&a, v, 3 * nt, NULL, 0, t, nt, NULL, 0);
+    Object *m = mesh_new(&a, v, 3 * nt, NULL, 0, t, nt, NULL);
     check(m != NULL, "mesh_new");
     object_prepare(m);
     int bad = 0, total = 0;
@@ -135,7 +135,7 @@ int main(void)
     Vec3 *ov = malloc(3 * (size_t)cap * sizeof *ov);
     MeshTri *ot = malloc((size_t)cap * sizeof *ot);
     int ont = octa(ov, ot, lev);
-    Object *om = mesh_new(&a, ov, 3 * ont, NULL, 0, ot, ont, NULL, 0);
+    Object *om = mesh_new(&a, ov, 3 * ont, NULL, 0, ot, ont, NULL);
     object_prepare(om);
     int rays = 0, slips = 0;
     for (int i = 0; i < ont; i++)
@@ -190,13 +190,73 @@ int main(void)
     Vec3 sv[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     Vec3 sn[3] = {v3_norm(v3(0, 0, -1)), v3_norm(v3(1, 0, -1)), v3_norm(v3(0, 1, -1))};
     MeshTri st = {{0, 1, 2}, {0, 1, 2}, -1};
-    Object *sm = mesh_new(&a, sv, 3, sn, 3, &st, 1, NULL, 0);
+    Object *sm = mesh_new(&a, sv, 3, sn, 3, &st, 1, NULL);
     object_prepare(sm);
     Hit h = {1, sm, 0, 0.25, 0.5};
     Vec3 got = object_normal(&h, v3(0.25, 0.5, 0));
     Vec3 want = v3_norm(v3_add(v3_add(v3_scale(sn[0], 0.25), v3_scale(sn[1], 0.25)),
                                v3_scale(sn[2], 0.5)));
     check(v3_len(v3_sub(got, want)) < 1e-12, "smooth normal is the barycentric blend");
+
+    /* 5. triangle textures: one per face, or three blended by the weights
+     * of the hit, which must be the ratios of the sub-triangle areas
+     * opposite each vertex (computed here independently). */
+    {
+        Vec3 qv[4] = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}};
+        MeshTri qt[2] = {{{0, 1, 2}, {-1, -1, -1}, 0}, {{0, 2, 3}, {-1, -1, -1}, 1}};
+        static const Texture tA, tB, tC;
+        const Texture *tl[3] = {&tA, &tB, &tC};
+        const int32_t sets[2][3] = {{2, -1, -1}, {0, 1, 2}};
+        MeshTextures mt = {tl, 3, sets, 2};
+        Object *qm = mesh_new(&a, qv, 4, NULL, 0, qt, 2, &mt);
+        object_prepare(qm);
+        check(qm->cls->hit_textures != NULL, "mesh has a hit_textures method");
+        int bad_one = 0, bad_three = 0, bad_w = 0, cases = 0;
+        for (int i = 0; i < 500; i++) {
+            double x = 2 * rnd(), y = rnd();
+            if (fabs(y - x / 2) < 1e-3)
+                continue;
+            Hit hb[4];
+            HitList hl;
+            hitlist_init(&hl, hb, 4);
+            Ray r = {v3(x, y, -1), v3(0, 0, 1)};
+            int nh = object_intersect(qm, &r, 0, 10, &hl);
+            if (nh != 1) {
+                bad_one++;
+                continue;
+            }
+            cases++;
+            const Texture *tx[OBJ_HIT_TEXTURES];
+            double w[OBJ_HIT_TEXTURES];
+            int k = qm->cls->hit_textures(qm, &hl.hits[0], tx, w);
+            if (y < x / 2) { /* triangle <0,1,2>: one texture, tC */
+                if (k != 1 || tx[0] != &tC || w[0] != 1.0)
+                    bad_one++;
+                continue;
+            }
+            /* triangle <0,2,3>, per-vertex tA, tB, tC: weight of a vertex =
+             * area of the opposite sub-triangle / area of the triangle. */
+            Vec3 p = v3(x, y, 0), A = qv[0], B = qv[2], C = qv[3];
+            double area = v3_len(v3_cross(v3_sub(B, A), v3_sub(C, A)));
+            double wa = v3_len(v3_cross(v3_sub(B, p), v3_sub(C, p))) / area;
+            double wb = v3_len(v3_cross(v3_sub(C, p), v3_sub(A, p))) / area;
+            double wc = v3_len(v3_cross(v3_sub(A, p), v3_sub(B, p))) / area;
+            if (k != 3 || tx[0] != &tA || tx[1] != &tB || tx[2] != &tC)
+                bad_three++;
+            else if (fabs(w[0] - wa) > 1e-9 || fabs(w[1] - wb) > 1e-9 || fabs(w[2] - wc) > 1e-9)
+                bad_w++;
+        }
+        check(bad_one == 0, "per-face texture and single hits");
+        check(bad_three == 0, "per-vertex textures in vertex order");
+        check(bad_w == 0, "per-vertex weights are the barycentric area ratios");
+        check(cases > 400, "enough texture cases");
+        printf("textures: %d hits, %d/%d/%d wrong\n", cases, bad_one, bad_three, bad_w);
+        /* A mesh without triangle textures leaves the choice to the object. */
+        Hit h0 = {1, sm, 0, 0.2, 0.2};
+        const Texture *tx[OBJ_HIT_TEXTURES];
+        double w[OBJ_HIT_TEXTURES];
+        check(sm->cls->hit_textures(sm, &h0, tx, w) == 0, "untextured triangle: object texture");
+    }
 
     free(v);
     free(t);
