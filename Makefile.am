@@ -5,7 +5,7 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_srcdir)/src \
 	-DPT_PKGLIBDIR='"$(pkglibdir)"' \
 	-DPT_POVRAY_INCLUDE='"/usr/share/povray-3.7/include"'
-AM_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L \
+AM_CFLAGS = -std=c11 -D_DEFAULT_SOURCE -D_POSIX_C_SOURCE=200809L -fno-math-errno \
 	-Wall -Wextra $(PTHREAD_CFLAGS)
 AM_CXXFLAGS = -std=c++17 -Wall -Wextra
 

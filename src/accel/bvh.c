@@ -8,6 +8,7 @@
 #include <float.h>
 #include <math.h>
 
+#include "shapes/shapes.h"
 #include "util/alloc.h"
 
 /* Deepest traversal stack.  The tree is at most 96 + 32 levels deep
@@ -58,6 +59,28 @@ static inline bool slab_hit(const BvhNode *n, const RayPre *p, double t0, double
     for (int a = 0; a < 3; a++) {
         double tn = ((double)n->b[p->neg[a]][a] - p->o[a]) * p->inv[a];
         double tf = ((double)n->b[1 - p->neg[a]][a] - p->o[a]) * p->inv[a];
+        if (tn > t0)
+            t0 = tn;
+        if (tf < t1)
+            t1 = tf;
+    }
+    return t0 <= t1 + BVH_SLAB_SLACK * (fabs(t0) + fabs(t1));
+}
+
+/* Does the segment (t0, t1) meet box b (an object's own world box, in a
+ * list)?  A list has no boxes of its own and a cone, a torus or a CSG node
+ * costs many box tests; a sphere's test is about as cheap as a box test,
+ * so spheres skip it (bench/bvh_cross's list/tree crossover was measured
+ * on spheres).  Infinite boxes meet every ray (no special case needed). */
+static inline bool own_box_hit(const Object *o, const BBox *b, const RayPre *p, double t0,
+                               double t1)
+{
+    if (o->cls == &sphere_class)
+        return true;
+    const double lo[3] = {b->lo.x, b->lo.y, b->lo.z}, hi[3] = {b->hi.x, b->hi.y, b->hi.z};
+    for (int a = 0; a < 3; a++) {
+        double tn = ((p->neg[a] ? hi[a] : lo[a]) - p->o[a]) * p->inv[a];
+        double tf = ((p->neg[a] ? lo[a] : hi[a]) - p->o[a]) * p->inv[a];
         if (tn > t0)
             t0 = tn;
         if (tf < t1)
@@ -131,11 +154,12 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     hitlist_init(&s.hl, buf, 16);
     for (int i = 0; i < b->n_unbounded; i++)
         near_try(&s, b->unbounded[i], b->unb_order[i]);
+    RayPre p = ray_pre(r);
     if (b->flat) {
         for (int i = 0; i < b->n_prims; i++)
-            near_try(&s, b->prims[i], (uint32_t)i);
+            if (own_box_hit(b->prims[i], &b->boxes[i], &p, tmin, s.best))
+                near_try(&s, b->prims[i], (uint32_t)i);
     } else if (b->n_nodes > 0) {
-        RayPre p = ray_pre(r);
         uint32_t stack[BVH_STACK];
         int sp = 0;
         if (slab_hit(&b->nodes[0], &p, tmin, s.best, counts))
@@ -181,15 +205,16 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     for (int i = 0; i < b->n_unbounded; i++)
         if (!(b->unbounded[i]->flags & skip_flags) && visit(ctx, b->unbounded[i]))
             return true;
+    RayPre p = ray_pre(r);
     if (b->flat) {
         for (int i = 0; i < b->n_prims; i++)
-            if (!(b->prims[i]->flags & skip_flags) && visit(ctx, b->prims[i]))
+            if (!(b->prims[i]->flags & skip_flags) &&
+                own_box_hit(b->prims[i], &b->boxes[i], &p, tmin, tmax) && visit(ctx, b->prims[i]))
                 return true;
         return false;
     }
     if (b->n_nodes == 0)
         return false;
-    RayPre p = ray_pre(r);
     uint32_t stack[BVH_STACK];
     int sp = 0;
     stack[sp++] = 0;
@@ -214,7 +239,8 @@ size_t bvh_bytes(const Bvh *b)
 {
     return (size_t)b->n_nodes * sizeof(BvhNode) +
            (size_t)(b->flat ? 0 : b->n_prims) * (sizeof(Object *) + sizeof(uint32_t)) +
-           (size_t)b->n_unbounded * (sizeof(Object *) + sizeof(uint32_t));
+           (size_t)b->n_unbounded * (sizeof(Object *) + sizeof(uint32_t)) +
+           (size_t)(b->boxes ? b->n_prims : 0) * sizeof(BBox);
 }
 
 void bvh_free(Bvh *b)
@@ -224,6 +250,7 @@ void bvh_free(Bvh *b)
         pt_free(b->prims);
         pt_free(b->order);
     }
+    pt_free(b->boxes);
     pt_free(b->unbounded);
     pt_free(b->unb_order);
     *b = (Bvh){0};

@@ -44,6 +44,7 @@ typedef struct Bvh {
     uint32_t *unb_order;
     int n_unbounded;
     bool flat; /* no tree: prims is the scene's list, tested in order */
+    BBox *boxes; /* flat only: world box of each prim (infinite if unbounded) */
 } Bvh;
 
 /* BVH_AUTO: a tree from BVH_MIN_OBJECTS bounded objects on, else a list;

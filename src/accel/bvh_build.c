@@ -14,6 +14,7 @@
 #include <stdatomic.h>
 #include <string.h>
 
+#include "shapes/shapes.h"
 #include "util/alloc.h"
 
 /* Bins per axis; Wald finds 16 gives nearly full-sweep SAH quality.  Small
@@ -48,7 +49,7 @@
 typedef struct PrimRef {
     float b[6];
     uint32_t idx;
-    uint32_t pad;
+    uint32_t costly; /* 1: not a sphere, so it gets a leaf of its own */
 } PrimRef;
 
 typedef struct Build {
@@ -222,7 +223,15 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
     nd->first = lo;
     nd->count = (uint16_t)n;
     nd->axis = 0;
-    if (n <= BVH_TRIVIAL_LEAF)
+    /* Objects dearer than a sphere (cone, torus, CSG, mesh...) end in leaves
+     * of their own, so the leaf box is the object's box and a ray missing it
+     * never pays for the object's test (a list of four cones was tested
+     * whole by every ray meeting the leaf). */
+    bool costly = false;
+    if (n <= BVH_MAX_LEAF)
+        for (uint32_t i = lo; i < hi && !costly; i++)
+            costly = bd->ref[i].costly != 0;
+    if (n <= BVH_TRIVIAL_LEAF && !(costly && n > 1))
         return;
     int nbins = n < 4 * (BVH_BINS - 4) ? 4 + (int)n / 4 : BVH_BINS;
     int axis = -1, split = 0;
@@ -231,7 +240,7 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
     if (depth < BVH_MEDIAN_DEPTH)
         cost = sah_split(bd, lo, hi, rg, nbins, &axis, &split, scale);
     double area = half_area(rg->box.lo, rg->box.hi);
-    if (n <= BVH_MAX_LEAF) {
+    if (n <= BVH_MAX_LEAF && !costly) {
         double sc = axis < 0 ? INFINITY : BVH_COST_NODE + BVH_COST_OBJ * cost / fmax(area, DBL_MIN);
         if (!(area > 0.0) || n * BVH_COST_OBJ <= sc)
             return; /* a leaf */
@@ -308,17 +317,33 @@ static void ref_set(PrimRef *r, const BBox *w, uint32_t idx)
     f[4] = round_up(w->hi.y);
     f[5] = round_up(w->hi.z);
     r->idx = idx;
+    r->costly = 0;
+}
+
+/* The list form: the scene's array as it is, with each object's world box
+ * (infinite for unbounded ones) for the per-object box test in bvh.c. */
+static bool flat_list(Bvh *b, Object *const *objs, int n)
+{
+    b->flat = true;
+    b->prims = (const Object **)objs;
+    b->n_prims = n;
+    if (n == 0)
+        return true;
+    b->boxes = pt_malloc((size_t)n * sizeof *b->boxes);
+    if (!b->boxes)
+        return false;
+    for (int i = 0; i < n; i++) {
+        BBox w = object_world_box(objs[i]);
+        b->boxes[i] = box_usable(&w) ? w : bbox_infinite();
+    }
+    return true;
 }
 
 bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
 {
     *b = (Bvh){0};
-    if (mode == BVH_FORCE_LIST || n < (mode == BVH_AUTO ? BVH_MIN_OBJECTS : 1)) {
-        b->flat = true;
-        b->prims = (const Object **)objs;
-        b->n_prims = n;
-        return true;
-    }
+    if (mode == BVH_FORCE_LIST || n < (mode == BVH_AUTO ? BVH_MIN_OBJECTS : 1))
+        return flat_list(b, objs, n);
     /* One pass over the world boxes: bounded objects fill ref from the
      * front, the scene indices of the others from the back. */
     Build bd = {0};
@@ -328,17 +353,16 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     int nb = 0, nu = 0;
     for (int i = 0; i < n; i++) {
         BBox w = object_world_box(objs[i]);
-        if (box_usable(&w))
-            ref_set(&bd.ref[nb++], &w, (uint32_t)i);
+        if (box_usable(&w)) {
+            ref_set(&bd.ref[nb], &w, (uint32_t)i);
+            bd.ref[nb++].costly = objs[i]->cls != &sphere_class;
+        }
         else
             bd.ref[n - 1 - nu++].idx = (uint32_t)i;
     }
     if (nb == 0 || (mode == BVH_AUTO && nb < BVH_MIN_OBJECTS)) {
         pt_free(bd.ref);
-        b->flat = true;
-        b->prims = (const Object **)objs;
-        b->n_prims = n;
-        return true;
+        return flat_list(b, objs, n);
     }
     b->prims = pt_malloc((size_t)nb * sizeof *b->prims);
     b->order = pt_malloc((size_t)nb * sizeof *b->order);

@@ -66,6 +66,7 @@
  *    point where p is zero within rounding is a double root
  *    (quartic_monotone_guard). */
 #include "math/poly.h"
+#include "math/vec.h"
 
 #include <float.h>
 #include <math.h>
@@ -75,6 +76,11 @@
 /* Newton polish steps after a closed-form root (each halves the number of
  * wrong digits of a simple root; 4 take a 1e-4 start to full precision). */
 #define POLY_POLISH_STEPS 4
+
+/* Quadratic discriminant: the plain b^2 - 4ac is used when it is at least
+ * 1/8 of b^2 + |4ac| (relative error then <= 8 ulps' worth, ~1e-15);
+ * closer cancellation takes the fma path. */
+#define QUAD_CANCEL 8.0
 /* A split quadratic's discriminant within this relative distance of zero is
  * rounding noise of Ferrari's coefficients: treat it as a double root. */
 #define QUARTIC_DISC_EPS (64 * DBL_EPSILON)
@@ -142,6 +148,19 @@ static double polish_root(const double *c, int n, double x)
     return x;
 }
 
+/* v^(1/i) without pow() for the degrees the solvers meet (pow was 20% of
+ * a torus render); only the binary exponent of the result is used. */
+static double root_i(double v, int i)
+{
+    switch (i) {
+    case 1: return v;
+    case 2: return sqrt(v);
+    case 3: return cbrt(v);
+    case 4: return sqrt(sqrt(v));
+    default: return pow(v, 1.0 / i);
+    }
+}
+
 /* Lower the degree past zero leading coefficients; copy into m (monic) and
  * rescale: m describes q(y) = p(s y) / (c0 s^n), with s a power of two.
  * Returns the degree (-1: the zero polynomial), *s the scale. */
@@ -160,7 +179,7 @@ static int poly_normalise(const double *c, int n, double *m, double *s)
     for (int i = 1; i <= deg; i++) {
         double v = fabs(cc[i] / cc[0]);
         if (v > 0.0)
-            bound = fmax(bound, pow(v, 1.0 / i));
+            bound = pt_fmax(bound, root_i(v, i));
     }
     if (bound > 0.0 && isfinite(bound)) {
         int e;
@@ -184,10 +203,17 @@ int poly_solve_quadratic(double a, double b, double c, double roots[2])
         roots[0] = -c / b;
         return 1;
     }
-    /* D = b^2 - 4ac with the product errors recovered by fma. */
-    double w = 4.0 * a * c;
-    double e = fma(-4.0 * a, c, w);
-    double D = fma(b, b, -w) + e;
+    /* D = b^2 - 4ac.  Rounded plainly, D carries an error of a few ulps of
+     * b^2 + |4ac|; that is a relative error below 1e-15 unless the two
+     * terms nearly cancel (|D| < (b^2 + |4ac|) / QUAD_CANCEL), and only
+     * then are the product errors recovered by fma (a libm call on
+     * x86-64 without -mfma, so not paid on every ray). */
+    double w = 4.0 * a * c, bb = b * b;
+    double D = bb - w;
+    if (fabs(D) * QUAD_CANCEL < bb + fabs(w)) {
+        double e = fma(-4.0 * a, c, w);
+        D = fma(b, b, -w) + e;
+    }
     if (D < 0.0)
         return 0;
     double q = -0.5 * (b + copysign(sqrt(D), b));
@@ -196,8 +222,8 @@ int poly_solve_quadratic(double a, double b, double c, double roots[2])
         return 2;
     }
     double r0 = q / a, r1 = c / q;
-    roots[0] = fmin(r0, r1);
-    roots[1] = fmax(r0, r1);
+    roots[0] = pt_fmin(r0, r1);
+    roots[1] = pt_fmax(r0, r1);
     return 2;
 }
 

@@ -32,8 +32,13 @@ static inline Vec3 v3_madd(Vec3 a, Vec3 b, double s)
     return v3(a.x + b.x * s, a.y + b.y * s, a.z + b.z * s);
 }
 static inline double v3_comp(Vec3 a, int i) { return i == 0 ? a.x : i == 1 ? a.y : a.z; }
-static inline Vec3 v3_min(Vec3 a, Vec3 b) { return v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z)); }
-static inline Vec3 v3_max(Vec3 a, Vec3 b) { return v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z)); }
+/* fmin/fmax with the same results (a NaN argument yields the other one),
+ * inline: on x86-64 GCC calls libm for fmin/fmax unless -ffast-math, and
+ * in ray-box loops the call was 5% of a render. */
+static inline double pt_fmin(double a, double b) { return (a <= b || b != b) ? a : b; }
+static inline double pt_fmax(double a, double b) { return (a >= b || b != b) ? a : b; }
+static inline Vec3 v3_min(Vec3 a, Vec3 b) { return v3(pt_fmin(a.x, b.x), pt_fmin(a.y, b.y), pt_fmin(a.z, b.z)); }
+static inline Vec3 v3_max(Vec3 a, Vec3 b) { return v3(pt_fmax(a.x, b.x), pt_fmax(a.y, b.y), pt_fmax(a.z, b.z)); }
 
 /* Linear RGB. */
 typedef struct Rgb { double r, g, b; } Rgb;
@@ -44,7 +49,7 @@ static inline Rgb rgb_mul(Rgb a, Rgb b) { return rgb(a.r * b.r, a.g * b.g, a.b *
 static inline Rgb rgb_scale(Rgb a, double s) { return rgb(a.r * s, a.g * s, a.b * s); }
 /* a + b*s */
 static inline Rgb rgb_madd(Rgb a, Rgb b, double s) { return rgb(a.r + b.r * s, a.g + b.g * s, a.b + b.b * s); }
-static inline double rgb_max(Rgb a) { return fmax(a.r, fmax(a.g, a.b)); }
+static inline double rgb_max(Rgb a) { return pt_fmax(a.r, pt_fmax(a.g, a.b)); }
 
 /* POV-Ray colour: rgb plus filter and transmit. */
 typedef struct Colour { double r, g, b, f, t; } Colour;

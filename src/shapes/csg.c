@@ -50,37 +50,76 @@ static BBox box_join(BBox a, BBox b)
     return r;
 }
 
-/* Does the ray meet box b within (tmin, tmax)?  The slab test, with the
- * division by a zero direction component giving +-inf as IEEE arithmetic
- * does; an infinite box is always met. */
-static bool ray_meets_box(const BBox *b, const Ray *r, double tmin, double tmax)
+/* A ray with its reciprocal direction, for the slab tests of one node's
+ * children (computed once per node, not once per child and axis). */
+typedef struct SlabRay {
+    Vec3 o, inv; /* inv = 1/d per axis: +-inf where d is 0 */
+} SlabRay;
+
+static SlabRay slab_ray(const Ray *r)
 {
-    if (bbox_is_infinite(b))
-        return true;
-    double t0 = tmin, t1 = tmax;
-    for (int a = 0; a < 3; a++) {
-        double o = v3_comp(r->o, a), d = v3_comp(r->d, a);
-        double lo = v3_comp(b->lo, a), hi = v3_comp(b->hi, a);
-        if (d == 0.0) {
-            if (o < lo || o > hi)
-                return false;
-            continue;
-        }
-        double inv = 1.0 / d;
-        double ta = (lo - o) * inv, tb = (hi - o) * inv;
-        if (ta > tb) {
-            double t = ta;
-            ta = tb;
-            tb = t;
-        }
-        if (ta > t0)
-            t0 = ta;
-        if (tb < t1)
-            t1 = tb;
-        if (t0 > t1)
-            return false;
+    SlabRay s = {r->o, v3(1.0 / r->d.x, 1.0 / r->d.y, 1.0 / r->d.z)};
+    return s;
+}
+
+/* One axis of the slab test: narrows [*t0, *t1] to the slab lo..hi.  With
+ * inv = +-inf (a zero direction component) and the origin inside the slab
+ * the products are -inf and +inf, so nothing narrows; outside it they are
+ * both +inf or both -inf and the interval empties.  An origin exactly on a
+ * slab face gives 0 * inf = NaN, which the comparisons below ignore (the
+ * face counts as inside).  The infinite box of unbounded objects (+-DBL_MAX)
+ * needs no special case: its slabs never narrow a finite interval. */
+static inline void slab_axis(double o, double inv, double lo, double hi, double *t0, double *t1)
+{
+    double ta = (lo - o) * inv, tb = (hi - o) * inv;
+    if (ta > tb) {
+        double t = ta;
+        ta = tb;
+        tb = t;
     }
-    return true;
+    if (ta > *t0)
+        *t0 = ta;
+    if (tb < *t1)
+        *t1 = tb;
+}
+
+/* Does the ray meet box b within (tmin, tmax)? */
+static bool ray_meets_box(const BBox *b, const SlabRay *r, double tmin, double tmax)
+{
+    double t0 = tmin, t1 = tmax;
+    slab_axis(r->o.x, r->inv.x, b->lo.x, b->hi.x, &t0, &t1);
+    slab_axis(r->o.y, r->inv.y, b->lo.y, b->hi.y, &t0, &t1);
+    slab_axis(r->o.z, r->inv.z, b->lo.z, b->hi.z, &t0, &t1);
+    return t0 <= t1;
+}
+
+/* Margin of the quick inside test below, relative to |p| + 1: far larger
+ * than the rounding of a transformed box corner or of a hit point, and
+ * than the CSG nudge (CSG_COINCIDENT_REL), so a point this far outside a
+ * primitive's world box is outside the primitive for every test here. */
+#define CSG_BOX_MARGIN_REL 1e-9
+
+/* Is p clearly outside child c's world box?  Only ever true for
+ * primitives: their inside region lies within their bounds (or they are
+ * unbounded, with an infinite box), while a CSG node's box can be smaller
+ * than its inside region (a union of inverted children). */
+static bool far_outside_box(const Object *c, const BBox *b, Vec3 p)
+{
+    if (c->cls->csg)
+        return false;
+    double m = CSG_BOX_MARGIN_REL * (1.0 + fabs(p.x) + fabs(p.y) + fabs(p.z));
+    return p.x < b->lo.x - m || p.x > b->hi.x + m || p.y < b->lo.y - m || p.y > b->hi.y + m ||
+           p.z < b->lo.z - m || p.z > b->hi.z + m;
+}
+
+/* object_inside() for child j of node n, skipping the class test when p is
+ * clearly outside the child's world box. */
+static bool child_inside(const Csg *n, int j, Vec3 p)
+{
+    const Object *c = n->children[j];
+    if (far_outside_box(c, &n->boxes[j], p))
+        return (c->flags & OBJ_INVERSE) != 0;
+    return object_inside(c, p);
 }
 
 /* Relative size of the nudge that decides coincident surfaces: a hit
@@ -103,11 +142,19 @@ typedef struct Probe {
     Vec3 n;
 } Probe;
 
-static double inf_norm(Vec3 v) { return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z))); }
+static double inf_norm(Vec3 v)
+{
+    double a = fabs(v.x), b = fabs(v.y), c = fabs(v.z);
+    double m = a > b ? a : b;
+    return m > c ? m : c;
+}
 
 /* Is the probe point inside child c (boundary included, see above)? */
-static bool in_child(const Object *c, Probe *q)
+static bool in_child(const Csg *n, int j, Probe *q)
 {
+    const Object *c = n->children[j];
+    if (far_outside_box(c, &n->boxes[j], q->p)) /* so are the nudged points (delta << margin) */
+        return (c->flags & OBJ_INVERSE) != 0;
     if (object_inside(c, q->p))
         return true;
     if (!q->have_n) {
@@ -128,24 +175,24 @@ static bool csg_keep(const Csg *c, int i, Probe *q)
         return true;
     case CSG_INTERSECTION:
         for (int j = 0; j < c->n; j++)
-            if (j != i && !in_child(c->children[j], q))
+            if (j != i && !in_child(c, j, q))
                 return false;
         return true;
     case CSG_DIFFERENCE:
-        if (i != 0 && !in_child(c->children[0], q))
+        if (i != 0 && !in_child(c, 0, q))
             return false;
         for (int j = 1; j < c->n; j++)
-            if (j != i && in_child(c->children[j], q))
+            if (j != i && in_child(c, j, q))
                 return false;
         return true;
     case CSG_MERGE:
         for (int j = 0; j < c->n; j++)
-            if (j != i && in_child(c->children[j], q))
+            if (j != i && in_child(c, j, q))
                 return false;
         return true;
     case CSG_CLIP:
         for (int j = 1; j < c->n; j++)
-            if (!in_child(c->children[j], q))
+            if (!in_child(c, j, q))
                 return false;
         return true;
     }
@@ -162,7 +209,8 @@ static bool ray_in_bounds(const Csg *c, const Ray *r, double tmin, double tmax)
         const Object *b = c->children[j];
         if (object_inside(b, r->o))
             continue;
-        if (!ray_meets_box(&c->boxes[j], r, tmin, tmax))
+        SlabRay sr = slab_ray(r);
+        if (!ray_meets_box(&c->boxes[j], &sr, tmin, tmax))
             return false;
         hitlist_init(&hl, buf, 8);
         int k = object_intersect(b, r, tmin, tmax, &hl);
@@ -184,9 +232,10 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
     int last = (c->kind == CSG_CLIP || c->kind == CSG_BOUND) ? 1 : c->n;
     if (c->kind == CSG_BOUND && !ray_in_bounds(c, r, tmin, tmax))
         return 0;
+    SlabRay sr = slab_ray(r);
     for (int i = 0; i < last; i++) {
         const Object *ch = c->children[i];
-        if (!ray_meets_box(&c->boxes[i], r, tmin, tmax))
+        if (!ray_meets_box(&c->boxes[i], &sr, tmin, tmax))
             continue;
         int start = out->n;
         object_intersect(ch, r, tmin, tmax, out);
@@ -210,24 +259,24 @@ static bool csg_inside(const Object *o, Vec3 p)
     case CSG_UNION:
     case CSG_MERGE:
         for (int j = 0; j < c->n; j++)
-            if (object_inside(c->children[j], p))
+            if (child_inside(c, j, p))
                 return true;
         return false;
     case CSG_INTERSECTION:
     case CSG_CLIP:
         for (int j = 0; j < c->n; j++)
-            if (!object_inside(c->children[j], p))
+            if (!child_inside(c, j, p))
                 return false;
         return c->n > 0;
     case CSG_DIFFERENCE:
-        if (c->n == 0 || !object_inside(c->children[0], p))
+        if (c->n == 0 || !child_inside(c, 0, p))
             return false;
         for (int j = 1; j < c->n; j++)
-            if (object_inside(c->children[j], p))
+            if (child_inside(c, j, p))
                 return false;
         return true;
     case CSG_BOUND:
-        return c->n > 0 && object_inside(c->children[0], p);
+        return c->n > 0 && child_inside(c, 0, p);
     }
     return false;
 }

@@ -154,8 +154,8 @@ static bool node_hit(const MeshNode *nd, Vec3 o, Vec3 inv, double tmin, double t
             t0 = t1;
             t1 = s;
         }
-        tmin = fmax(tmin, t0);
-        tmax = fmin(tmax, t1);
+        tmin = pt_fmax(tmin, t0);
+        tmax = pt_fmin(tmax, t1);
         if (tmin > tmax)
             return false;
     }

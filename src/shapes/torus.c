@@ -43,13 +43,19 @@
  * just past the bound.  The wider search costs one bisection at most. */
 #define TORUS_ROOT_SLACK 1.5
 
+/* sqrt(a^2 + b^2) for the normalised coordinates of the intersection code
+ * (|X| <= (1 + rho) R scale, so no overflow or underflow that matters):
+ * within an ulp of hypot(), which costs a libm call with scaling and was
+ * 4% of a torus render. */
+static inline double len2(double a, double b) { return sqrt(a * a + b * b); }
+
 /* Signed distance (units of R) from X + u D to the tube, and its slope. */
 static double tube_dist(Vec3 X, Vec3 D, double rho, double u, double *slope)
 {
     Vec3 p = v3_madd(X, D, u);
-    double s = hypot(p.x, p.z);
+    double s = len2(p.x, p.z);
     double a = s - 1.0;
-    double q = hypot(a, p.y);
+    double q = len2(a, p.y);
     if (slope) {
         if (q > 0.0 && s > 0.0)
             *slope = (a / q) * (p.x * D.x + p.z * D.z) / s + (p.y / q) * D.y;
@@ -90,7 +96,7 @@ static int torus_intersect(const Object *o, const Ray *r, double tmin, double tm
         return 0;
     double f = v3_dot(X, D);
     double e = XX + 1.0 - rho * rho;
-    double s = hypot(X.x, X.z);
+    double s = len2(X.x, X.z);
     double g = (s - 1.0) * (s - 1.0) + X.y * X.y - rho * rho;
     double c[5] = {1.0, 4.0 * f, 4.0 * f * f + 2.0 * e - 4.0 * (D.x * D.x + D.z * D.z),
                    4.0 * f * e - 8.0 * (X.x * D.x + X.z * D.z), g * (g + 4.0 * s)};
