@@ -8,3 +8,4 @@ include $(srcdir)/tests/cgal/local.mk
 include $(srcdir)/tests/prims.mk
 include $(srcdir)/tests/csg.mk
 include $(srcdir)/tests/patch.mk
+include $(srcdir)/tests/scene.mk
