@@ -157,8 +157,8 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     RayPre p = ray_pre(r);
     if (b->flat) {
         for (int i = 0; i < b->n_prims; i++)
-            if (own_box_hit(b->prims[i], &b->boxes[i], &p, tmin, s.best))
-                near_try(&s, b->prims[i], (uint32_t)i);
+            if (own_box_hit(b->objs[i], &b->boxes[i], &p, tmin, s.best))
+                near_try(&s, b->objs[i], (uint32_t)i);
     } else if (b->n_nodes > 0) {
         uint32_t stack[BVH_STACK];
         int sp = 0;
@@ -171,7 +171,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
             for (;;) {
                 if (n->count) {
                     for (uint32_t i = n->first; i < n->first + n->count; i++)
-                        near_try(&s, b->prims[i], b->order[i]);
+                        near_try(&s, b->objs[b->order[i]], b->order[i]);
                     break;
                 }
                 /* Children tested here; the near one (by the direction's
@@ -208,8 +208,8 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     RayPre p = ray_pre(r);
     if (b->flat) {
         for (int i = 0; i < b->n_prims; i++)
-            if (!(b->prims[i]->flags & skip_flags) &&
-                own_box_hit(b->prims[i], &b->boxes[i], &p, tmin, tmax) && visit(ctx, b->prims[i]))
+            if (!(b->objs[i]->flags & skip_flags) &&
+                own_box_hit(b->objs[i], &b->boxes[i], &p, tmin, tmax) && visit(ctx, b->objs[i]))
                 return true;
         return false;
     }
@@ -223,9 +223,11 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
         if (!slab_hit(n, &p, tmin, tmax, counts))
             continue;
         if (n->count) {
-            for (uint32_t i = n->first; i < n->first + n->count; i++)
-                if (!(b->prims[i]->flags & skip_flags) && visit(ctx, b->prims[i]))
+            for (uint32_t i = n->first; i < n->first + n->count; i++) {
+                const Object *o = b->objs[b->order[i]];
+                if (!(o->flags & skip_flags) && visit(ctx, o))
                     return true;
+            }
         } else {
             int nf = p.neg[n->axis];
             stack[sp++] = n->first + (uint32_t)(1 - nf);
@@ -238,7 +240,7 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
 size_t bvh_bytes(const Bvh *b)
 {
     return (size_t)b->n_nodes * sizeof(BvhNode) +
-           (size_t)(b->flat ? 0 : b->n_prims) * (sizeof(Object *) + sizeof(uint32_t)) +
+           (size_t)(b->flat ? 0 : b->n_prims) * sizeof(uint32_t) +
            (size_t)b->n_unbounded * (sizeof(Object *) + sizeof(uint32_t)) +
            (size_t)(b->boxes ? b->n_prims : 0) * sizeof(BBox);
 }
@@ -246,10 +248,7 @@ size_t bvh_bytes(const Bvh *b)
 void bvh_free(Bvh *b)
 {
     pt_free(b->nodes);
-    if (!b->flat) {
-        pt_free(b->prims);
-        pt_free(b->order);
-    }
+    pt_free(b->order);
     pt_free(b->boxes);
     pt_free(b->unbounded);
     pt_free(b->unb_order);

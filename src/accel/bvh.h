@@ -34,16 +34,19 @@ typedef struct BvhNode {
     uint16_t axis;
 } BvhNode;
 
+/* Leaves hold no object pointers: a leaf's prims are order[first ..
+ * first + count), scene indices into objs (4 bytes a primitive instead of
+ * 12; the index is also what breaks ties). */
 typedef struct Bvh {
     BvhNode *nodes;
     int n_nodes;
-    const Object **prims; /* bounded objects in leaf order (or all, when flat) */
-    uint32_t *order;      /* original scene index of each prim (ties) */
-    int n_prims;
+    Object *const *objs;  /* the scene's objects (not owned) */
+    uint32_t *order;      /* bounded objects' scene indices in leaf order (NULL when flat) */
+    int n_prims;          /* bounded objects (all objects, when flat) */
     const Object **unbounded; /* visited by every query, scene order */
     uint32_t *unb_order;
     int n_unbounded;
-    bool flat; /* no tree: prims is the scene's list, tested in order */
+    bool flat; /* no tree: objs[0 .. n_prims) is tested in order */
     BBox *boxes; /* flat only: world box of each prim (infinite if unbounded) */
 } Bvh;
 
@@ -54,7 +57,7 @@ typedef enum BvhMode { BVH_AUTO, BVH_FORCE_LIST, BVH_FORCE_TREE } BvhMode;
 /* Build over objs[0..n) (each already object_prepare()d), using up to `threads`
  * threads (<= 0: one).  Binned SAH (Wald, "On fast construction of
  * SAH-based bounding volume hierarchies", IEEE RT 2007).  The object array
- * must outlive b (a list refers to it).  Returns false if memory ran out
+ * must outlive b (the tree and the list refer to it).  Returns false if memory ran out
  * (b is then empty and may be freed). */
 bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode);
 void bvh_free(Bvh *b);

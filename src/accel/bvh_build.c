@@ -325,7 +325,7 @@ static void ref_set(PrimRef *r, const BBox *w, uint32_t idx)
 static bool flat_list(Bvh *b, Object *const *objs, int n)
 {
     b->flat = true;
-    b->prims = (const Object **)objs;
+    b->objs = objs;
     b->n_prims = n;
     if (n == 0)
         return true;
@@ -364,15 +364,14 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
         pt_free(bd.ref);
         return flat_list(b, objs, n);
     }
-    b->prims = pt_malloc((size_t)nb * sizeof *b->prims);
-    b->order = pt_malloc((size_t)nb * sizeof *b->order);
+    b->objs = objs;
     b->nodes = pt_malloc((size_t)(2 * nb) * sizeof *b->nodes);
     if (nu) {
         b->unbounded = pt_malloc((size_t)nu * sizeof *b->unbounded);
         b->unb_order = pt_malloc((size_t)nu * sizeof *b->unb_order);
     }
     bd.nodes = b->nodes;
-    if (!b->prims || !b->order || !b->nodes || (nu && (!b->unbounded || !b->unb_order))) {
+    if (!b->nodes || (nu && (!b->unbounded || !b->unb_order))) {
         pt_free(bd.ref);
         bvh_free(b);
         return false;
@@ -390,12 +389,17 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     for (int i = 0; i < nb; i++)
         range_add(&all, bd.ref[i].b);
     build_node(&bd, 0, 0, (uint32_t)nb, &all, 0);
-    /* Leaf order: the objects and their scene indices (for ties). */
+    /* Leaf order: the scene indices, packed in place at the front of the
+     * reference array (entry i goes to bytes [4i, 4i+4), which only
+     * overlap entries already read), which then shrinks to them. */
+    unsigned char *raw = (unsigned char *)bd.ref;
     for (int i = 0; i < nb; i++) {
-        b->order[i] = bd.ref[i].idx;
-        b->prims[i] = objs[bd.ref[i].idx];
+        uint32_t idx = bd.ref[i].idx;
+        memcpy(raw + (size_t)i * sizeof idx, &idx, sizeof idx);
     }
-    pt_free(bd.ref);
+    b->order = pt_realloc(bd.ref, (size_t)nb * sizeof *b->order);
+    if (!b->order) /* shrinking failed: keep the bigger block */
+        b->order = (uint32_t *)(void *)bd.ref;
     b->n_nodes = (int)atomic_load(&bd.used);
     b->n_prims = nb;
     BvhNode *shrunk = pt_realloc(b->nodes, (size_t)b->n_nodes * sizeof *b->nodes);
