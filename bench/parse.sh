@@ -11,7 +11,9 @@
 # empty ini so Debian's povray.ini is not read).  Wall time and peak RSS of
 # the whole process come from bench/runcmd (wait4).  Medians are reported:
 #   scene, povray parse s, povtrace parse s, parse ratio, wall ratio, RSS ratio
-# (ratios are povray / povtrace) to stdout and BUILD_DIR/bench/out/parse.txt.
+# (ratios are povray / povtrace) to stdout and BUILD_DIR/bench/out/parse.txt,
+# then the 1M-sphere loop's peak RSS per sphere.  PARSE_SCENES="a b" limits
+# the run to those scenes.
 set -e
 b=$(cd "${1:-.}" && pwd)
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -55,7 +57,8 @@ med() {
 
 {
 printf '%-22s %10s %10s %8s %8s %8s %10s %10s %5s\n' scene "pov parse" "pt parse" ratio wall rss "pov MiB" "pt MiB" runs
-for s in parse_spheres parse_spheres_1m parse_macros parse_incs; do
+per=""
+for s in ${PARSE_SCENES:-parse_spheres parse_spheres_1m parse_macros parse_incs}; do
     runs=${RUNS:-5}
     [ "$s" = parse_spheres_1m ] && runs=${RUNS_1M:-3}
     : >"$tmp/res"
@@ -69,6 +72,12 @@ for s in parse_spheres parse_spheres_1m parse_macros parse_incs; do
     awk -v s="$s" -v pp="$pp" -v tp="$tp" -v pw="$pw" -v tw="$tw" -v pr="$pr" -v tr="$tr" -v n="$runs" 'BEGIN {
         printf "%-22s %10.3f %10.3f %7.1fx %7.1fx %7.1fx %10.1f %10.1f %5d\n", s, pp, tp,
                (tp > 0 ? pp / tp : 0), (tw > 0 ? pw / tw : 0), (tr > 0 ? pr / tr : 0), pr / 1024, tr / 1024, n }'
+    [ "$s" = parse_spheres_1m ] && per="$pr $tr"
 done
 echo "(parse and wall: median seconds/ratios povray/povtrace; rss: median peak RSS ratio; targets: parse >= 10x on each scene, rss >= 6x on parse_spheres_1m)"
+# Peak RSS per sphere of the 1M-sphere loop (whole process / 10^6).
+set -- $per
+[ $# -eq 2 ] && awk -v p="$1" -v t="$2" 'BEGIN {
+    printf "parse_spheres_1m peak RSS per sphere: POV-Ray %.0f bytes, povtrace %.0f bytes\n", p * 1024 / 1e6, t * 1024 / 1e6 }'
+echo "load average at the end: $(cut -d" " -f1-3 /proc/loadavg) ($(nproc) cores, shared)"
 } | tee "$report"
