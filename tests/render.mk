@@ -8,3 +8,7 @@ check_PROGRAMS += tests/unit/test_bvh
 tests_unit_test_bvh_SOURCES = tests/unit/test_bvh.c
 tests_unit_test_bvh_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_bvh
+check_PROGRAMS += tests/unit/test_area
+tests_unit_test_area_SOURCES = tests/unit/test_area.c
+tests_unit_test_area_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_area

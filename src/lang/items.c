@@ -10,6 +10,10 @@
 /* A right vector shorter than this cannot be re-oriented by look_at. */
 #define CAMERA_MIN_LENGTH 1e-12 /* guards the normalisation in look_at */
 
+/* Largest area_light grid side accepted (POV-Ray has no limit; this keeps
+ * n1 * n2 samples and the sample cache within int range). */
+#define LIGHT_AREA_MAX_SIZE 4096
+
 static _Noreturn void unexpected(Parser *P, const char *block)
 {
     lang_reject_unsupported(P);
@@ -122,9 +126,47 @@ void item_parse_camera(Parser *P, Camera *cam)
     *cam = c;
 }
 
+/* [ BOOL ] after a light switch such as media_interaction: on if absent. */
+static bool light_bool(Parser *P)
+{
+    return !expr_starts(P) || expr_float(P) != 0.0;
+}
+
+/* A grid size of area_light: POV-Ray truncates it and refuses one below 1. */
+static int light_area_size(Parser *P)
+{
+    Token at = P->tok;
+    double f = expr_float(P);
+    if (!(f >= 1.0))
+        lang_error_at(P, &at, PT_ERR_PARSE, "area_light size must be at least 1 (found %g)", f);
+    if (f > LIGHT_AREA_MAX_SIZE)
+        lang_error_at(P, &at, PT_ERR_PARSE, "area_light size %g is more than %d", f,
+                      LIGHT_AREA_MAX_SIZE);
+    return (int)f;
+}
+
+/* spotlight-only items on another light: POV-Ray's parse error. */
+static void light_need_spot(Parser *P, const Light *l, const Token *it)
+{
+    if (l->kind != LIGHT_SPOT)
+        lang_error_at(P, it, PT_ERR_PARSE, "'%s' can only be used with a spotlight",
+                      lang_kind_name(it->kind));
+}
+
 /* LIGHT = light_source '{' VECTOR [','] COLOUR { LIGHT_ITEM } '}'
  * LIGHT_ITEM = shadowless | fade_distance F | fade_power F | parallel
- *   | point_at V | TRANSFORM_ITEM */
+ *   | spotlight | radius F | falloff F | tightness F | point_at V
+ *   | area_light V ',' V ',' F ',' F | adaptive F | jitter | circular
+ *   | orient | area_illumination [BOOL] | media_interaction [BOOL]
+ *   | media_attenuation [BOOL] | TRANSFORM_ITEM
+ *
+ * As POV-Ray 3.7 does (checked with it): `spotlight` sets radius 30,
+ * falloff 45, tightness 0; radius, falloff, tightness before it, and
+ * point_at on a point light before `parallel`, are errors; the default
+ * point_at is <0,0,1> (measured: the manual says the origin, but a
+ * spotlight at <0,10,0> and a parallel light at <0,1,0> render as aimed
+ * at <0,0,1>); area_light axes given as floats promote to
+ * <f,f,f>; transforms move the location and point_at and turn the axes. */
 static void parse_light(Parser *P)
 {
     lang_expect(P, TOK_LIGHT_SOURCE);
@@ -133,6 +175,15 @@ static void parse_light(Parser *P)
     Light l;
     memset(&l, 0, sizeof l);
     l.kind = LIGHT_POINT;
+    l.area_adaptive = LIGHT_AREA_FULL;
+    l.media_interaction = true;
+    l.point_at = v3(0, 0, 1);
+    bool parallel = false;
+    Token spot_tok = open;
+    int k = P->tok.kind;
+    if (k == TOK_COLOR || k == TOK_COLOUR || k == TOK_RGB || k == TOK_RGBF || k == TOK_RGBT ||
+        k == TOK_RGBFT || k == TOK_SRGB || k == TOK_SRGBF || k == TOK_SRGBT || k == TOK_SRGBFT)
+        lang_error(P, "light_source needs its location before the colour");
     l.pos = expr_vector(P);
     lang_accept(P, ',');
     l.colour = colour_rgb(expr_colour(P));
@@ -144,6 +195,8 @@ static void parse_light(Parser *P)
         if (xform_parse_item(P, &t)) {
             l.pos = matrix_point(&t.fwd, l.pos);
             l.point_at = matrix_point(&t.fwd, l.point_at);
+            l.area_axis1 = matrix_dir(&t.fwd, l.area_axis1);
+            l.area_axis2 = matrix_dir(&t.fwd, l.area_axis2);
             continue;
         }
         lang_advance(P);
@@ -151,18 +204,72 @@ static void parse_light(Parser *P)
         case TOK_SHADOWLESS: l.shadowless = true; break;
         case TOK_FADE_DISTANCE: l.fade_distance = expr_float(P); break;
         case TOK_FADE_POWER: l.fade_power = expr_float(P); break;
-        case TOK_PARALLEL: l.kind = LIGHT_PARALLEL; break;
-        case TOK_POINT_AT: l.point_at = expr_vector(P); break;
+        case TOK_PARALLEL: parallel = true; break;
+        case TOK_POINT_AT:
+            if (l.kind != LIGHT_SPOT && !parallel)
+                lang_error_at(P, &it, PT_ERR_PARSE,
+                              "'point_at' needs spotlight or parallel before it");
+            l.point_at = expr_vector(P);
+            break;
         case TOK_SPOTLIGHT:
-            lang_error_at(P, &it, PT_ERR_PARSE, "'spotlight' is not supported yet");
+            l.kind = LIGHT_SPOT;
+            spot_tok = it;
+            l.spot_radius = 30.0;
+            l.spot_falloff = 45.0;
+            l.spot_tightness = 0.0;
+            break;
+        case TOK_RADIUS: light_need_spot(P, &l, &it); l.spot_radius = expr_float(P); break;
+        case TOK_FALLOFF: light_need_spot(P, &l, &it); l.spot_falloff = expr_float(P); break;
+        case TOK_TIGHTNESS:
+            light_need_spot(P, &l, &it);
+            l.spot_tightness = expr_float(P);
+            break;
         case TOK_AREA_LIGHT:
-            lang_error_at(P, &it, PT_ERR_PARSE, "'area_light' is not supported yet");
+            l.area_axis1 = expr_vector(P);
+            lang_expect(P, ',');
+            l.area_axis2 = expr_vector(P);
+            lang_expect(P, ',');
+            l.area_n1 = light_area_size(P);
+            lang_expect(P, ',');
+            l.area_n2 = light_area_size(P);
+            break;
+        case TOK_ADAPTIVE: {
+            /* POV-Ray accepts a negative level; it samples as adaptive 0. */
+            double f = expr_float(P);
+            l.area_adaptive = f < 0.0 ? 0 : f > LIGHT_AREA_FULL ? LIGHT_AREA_FULL : (int)f;
+            break;
+        }
+        case TOK_JITTER: l.area_jitter = true; break;
+        case TOK_CIRCULAR:
+        case TOK_ORIENT:
+            lang_error_at(P, &it, PT_ERR_PARSE, "'%s' is not supported yet",
+                          lang_kind_name(it.kind));
+        case TOK_AREA_ILLUMINATION:
+            l.area_illumination = light_bool(P);
+            if (l.area_illumination)
+                lang_error_at(P, &it, PT_ERR_PARSE, "'area_illumination on' is not supported yet");
+            break;
+        case TOK_MEDIA_INTERACTION: l.media_interaction = light_bool(P); break;
+        case TOK_MEDIA_ATTENUATION: l.media_attenuation = light_bool(P); break;
         default:
             P->tok = it;
             unexpected(P, "light_source");
         }
     }
     lang_expect_close(P, '}', "light_source", &open);
+    if (parallel && l.kind == LIGHT_SPOT)
+        lang_error_at(P, &spot_tok, PT_ERR_PARSE, "a parallel spotlight is not supported yet");
+    if (parallel && l.area_n1 > 0)
+        lang_error_at(P, &open, PT_ERR_PARSE, "a parallel area light is not supported yet");
+    if (parallel)
+        l.kind = LIGHT_PARALLEL;
+    if (l.area_n1 == 0) {
+        l.area_jitter = l.area_circular = l.area_orient = l.area_illumination = false;
+    } else if (l.area_orient) {
+        /* POV-Ray: orient implies circular, and uses the first axis's
+         * length for both (it warns about either). */
+        l.area_circular = true;
+    }
     if (!scene_add_light(P->scene, &l))
         lang_nomem(P);
 }

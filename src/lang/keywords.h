@@ -69,7 +69,12 @@
     K(HIERARCHY, "hierarchy") K(VERTEX_VECTORS, "vertex_vectors") \
     K(NORMAL_VECTORS, "normal_vectors") K(UV_VECTORS, "uv_vectors") \
     K(TEXTURE_LIST, "texture_list") K(FACE_INDICES, "face_indices") \
-    K(NORMAL_INDICES, "normal_indices") K(UV_INDICES, "uv_indices")
+    K(NORMAL_INDICES, "normal_indices") K(UV_INDICES, "uv_indices") \
+    /* lights and quadric (issue 7) */ \
+    K(RADIUS, "radius") K(TIGHTNESS, "tightness") K(ADAPTIVE, "adaptive") \
+    K(JITTER, "jitter") K(CIRCULAR, "circular") K(ORIENT, "orient") \
+    K(AREA_ILLUMINATION, "area_illumination") K(MEDIA_INTERACTION, "media_interaction") \
+    K(MEDIA_ATTENUATION, "media_attenuation")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -86,30 +91,30 @@
 /* POV-Ray words not implemented yet: met anywhere, they give "'union' is
  * not supported yet" instead of a confusing syntax error. */
 #define PT_UNSUPPORTED(X) \
-    X("adaptive") X("agate") X("aperture") X("area_illumination") \
+    X("agate") X("aperture") \
     X("average") X("blob") X("blur_samples") \
     X("boxed") X("bozo") X("brick") X("bump_map") X("bumps") \
-    X("circular") X("color_map") \
+    X("color_map") \
     X("colour_map") X("confidence") X("crackle") \
     X("crand") X("cubic") X("cylindrical") \
     X("dents") \
     X("fisheye") \
     X("focal_point") X("fog") X("gradient") X("granite") \
     X("height_field") X("hexagon") X("image_map") X("interior_texture") \
-    X("irid") X("isosurface") X("jitter") \
+    X("irid") X("isosurface") \
     X("julia_fractal") X("lambda") X("lathe") X("lemon") X("leopard") \
     X("looks_like") X("mandel") X("marble") X("material") X("material_map") \
-    X("media") X("media_attenuation") X("media_interaction") \
+    X("media") \
     X("normal") X("normal_map") X("octaves") X("omega") \
-    X("omnimax") X("onion") X("orient") X("ovus") X("panoramic") \
+    X("omnimax") X("onion") X("ovus") X("panoramic") \
     X("parametric") X("photons") X("pigment_map") X("planar") X("poly") \
     X("prism") X("projected_through") X("quadric") X("quartic") \
-    X("quick_color") X("radial") X("radiosity") X("radius") X("rainbow") \
+    X("quick_color") X("radial") X("radiosity") X("rainbow") \
     X("ripples") X("sky_sphere") \
     X("sor") X("sphere_sweep") X("spherical") \
     X("spline") X("spotted") \
     X("superellipsoid") X("text") X("texture_map") \
-    X("tightness") X("turbulence") \
+    X("turbulence") \
     X("ultra_wide_angle") X("uv_mapping") X("variance") \
     X("warp") X("waves") X("wood") X("wrinkles")
 

@@ -108,6 +108,28 @@ int render_hit_surface(const Hit *h, Vec3 p, SurfaceTex *out);
 Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
                           Vec3 ldir, double ldist, double tmin);
 
+/* Light lc after the shadow feeler from p along unit dir over distance
+ * dist (INFINITY: unbounded) through the objects in the way. */
+Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
+                         Vec3 dir, double dist, double tmin, Rgb lc);
+
+/* Area light l's share of lc reaching p: POV-Ray's adaptive average of
+ * the shadow feelers to its sample grid (area.c). */
+Rgb render_area_shadow(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
+                       double tmin, Rgb lc);
+
+/* POV-Ray's combination of an n1 x n2 grid of samples (see area.c):
+ * sample(data, u, v) gives sample (u, v), called at most once per sample
+ * (unless memory for the cache runs out). */
+typedef Rgb (*RenderAreaSampler)(void *data, int u, int v);
+Rgb render_area_combine(int n1, int n2, int adaptive, RenderAreaSampler sample, void *data);
+
+/* Position of sample (u, v) of area light l's grid, u in [0, area_n1),
+ * offset by (ju, jv) grid steps (jitter; 0 for the plain grid).  `axis1`
+ * and `axis2` are the light's axes as seen from the point lit (the
+ * light's own unless it is oriented). */
+Vec3 render_area_sample_pos(const Light *l, Vec3 axis1, Vec3 axis2, double u, double v);
+
 /* Direction (unit) and distance from p to light l. */
 void render_light_vector(const Light *l, Vec3 p, Vec3 *ldir, double *ldist);
 

@@ -158,31 +158,18 @@ static bool feeler_visit(void *vf, const Object *o)
     return false;
 }
 
-/* The shadow feeler collects every crossing of the segment (p, light) and
- * multiplies the light by (filter * pigment + transmit) of each surface
- * crossed, as POV-Ray 3.7 does (measured: a plane of rgbft <.7,.5,.3,.2,.3>
- * passes .44 .40 .36 of the light).  An opaque crossing ends the search
- * (the BVH's any-hit traversal stops there). */
-Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
-                          Vec3 ldir, double ldist, double tmin)
+/* The shadow feeler collects every crossing of the segment (p, p + dist
+ * dir) and multiplies the light by (filter * pigment + transmit) of each
+ * surface crossed, as POV-Ray 3.7 does (measured: a plane of rgbft
+ * <.7,.5,.3,.2,.3> passes .44 .40 .36 of the light).  An opaque crossing
+ * ends the search (the BVH's any-hit traversal stops there). */
+Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
+                         Vec3 dir, double dist, double tmin, Rgb lc)
 {
-    Rgb lc = l->colour;
-    if (l->fade_distance > 0.0 && isfinite(ldist)) {
-        /* POV-Ray: attenuation 2 / (1 + (d / fade_distance)^fade_power). */
-        lc = rgb_scale(lc, 2.0 / (1.0 + pow(ldist / l->fade_distance, l->fade_power)));
-    }
-    if (l->kind == LIGHT_SPOT) {
-        double k = spot_factor(l, ldir);
-        if (k <= 0.0)
-            return rgb(0, 0, 0);
-        lc = rgb_scale(lc, k);
-    }
-    if (l->shadowless)
-        return lc;
     cnt->shadow_rays++;
-    Ray r = {p, ldir};
+    Ray r = {p, dir};
     Hit buf[16];
-    Feeler f = {.r = &r, .tmin = tmin, .tmax = isfinite(ldist) ? ldist : DBL_MAX, .lc = lc,
+    Feeler f = {.r = &r, .tmin = tmin, .tmax = isfinite(dist) ? dist : DBL_MAX, .lc = lc,
                 .counts = &cnt->bvh};
     hitlist_init(&f.hl, buf, 16);
     ptrdiff_t li = l - ctx->scene->lights;
@@ -207,6 +194,35 @@ Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light
     bvh_segment(&ctx->bvh, &r, f.tmin, f.tmax, OBJ_NO_SHADOW, feeler_visit, &f, &cnt->bvh);
     hitlist_free(&f.hl);
     return f.lc;
+}
+
+/* Fading and the spotlight cone are taken once, towards the light's
+ * centre; an area light then averages its samples' feelers
+ * (render_area_shadow), any other light sends one feeler. */
+Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
+                          Vec3 ldir, double ldist, double tmin)
+{
+    Rgb lc = l->colour;
+    if (l->fade_distance > 0.0) {
+        /* POV-Ray: attenuation 2 / (1 + (d / fade_distance)^fade_power);
+         * for a parallel light d is the distance to the plane through the
+         * location perpendicular to the light (measured: scenes/
+         * light_parallel.pov matches to 2e-5, the distance to the location
+         * puts 55 % of its pixels off). */
+        double d = isfinite(ldist) ? ldist : fabs(v3_dot(v3_sub(l->pos, p), ldir));
+        lc = rgb_scale(lc, 2.0 / (1.0 + pow(d / l->fade_distance, l->fade_power)));
+    }
+    if (l->kind == LIGHT_SPOT) {
+        double k = spot_factor(l, ldir);
+        if (k <= 0.0)
+            return rgb(0, 0, 0);
+        lc = rgb_scale(lc, k);
+    }
+    if (l->shadowless)
+        return lc;
+    if (l->area_n1 > 0 && (l->area_n1 > 1 || l->area_n2 > 1))
+        return render_area_shadow(ctx, cnt, l, p, tmin, lc);
+    return render_shadow_filter(ctx, cnt, l, p, ldir, ldist, tmin, lc);
 }
 
 /* Empirical Fresnel-like curve F(x) = A/(x - B)^2 - C of the normalised

@@ -248,7 +248,20 @@ typedef struct Light {
      * the parser sets them): full intensity inside spot_radius, none
      * beyond spot_falloff, times cos(angle)^spot_tightness. */
     double spot_radius, spot_falloff, spot_tightness;
+    /* area_light: a grid of area_n1 x area_n2 point lights spread over
+     * pos + s*area_axis1 + t*area_axis2, s, t in [-1/2, 1/2] (n = 1: the
+     * centre line); area_n1 == 0 for a point source.  area_adaptive is the
+     * level below which the grid is always subdivided (LIGHT_AREA_FULL when
+     * `adaptive` is not given: every sample is taken). */
+    Vec3 area_axis1, area_axis2;
+    int area_n1, area_n2;
+    int area_adaptive;
+    bool area_jitter, area_circular, area_orient, area_illumination;
+    bool media_interaction, media_attenuation; /* parsed; no media yet */
 } Light;
+
+/* Light.area_adaptive without `adaptive`: deeper than any grid can split. */
+#define LIGHT_AREA_FULL 1000000
 
 typedef enum CameraKind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC } CameraKind;
 

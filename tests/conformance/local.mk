@@ -23,6 +23,11 @@ CONFORMANCE_SCENES = \
 	scenes/gamma_assumed22.pov \
 	scenes/gamma_default.pov \
 	scenes/lights.pov \
+	scenes/light_area.pov \
+	scenes/light_area_adaptive.pov \
+	scenes/light_area_jitter.pov \
+	scenes/light_parallel.pov \
+	scenes/light_spot.pov \
 	scenes/max_trace_level.pov \
 	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
