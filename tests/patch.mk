@@ -25,5 +25,16 @@ check_PROGRAMS += tests/cgal/exact_patch
 TESTS += tests/cgal/exact_patch
 tests_cgal_exact_patch_SOURCES = tests/cgal/exact_patch.cpp
 tests_cgal_exact_patch_LDADD = $(PT_LIBS) -lgmp
+# Exact mode misses no hit of a dense exact triangulation (CGAL AABB tree).
+check_PROGRAMS += tests/cgal/exact_patch_aabb
+TESTS += tests/cgal/exact_patch_aabb
+tests_cgal_exact_patch_aabb_SOURCES = tests/cgal/exact_patch_aabb.cpp
+tests_cgal_exact_patch_aabb_LDADD = $(PT_LIBS) -lmpfr -lgmp
+# Rays exactly through a closed mesh's shared edges and vertices never slip.
+check_PROGRAMS += tests/cgal/exact_mesh_watertight
+TESTS += tests/cgal/exact_mesh_watertight
+tests_cgal_exact_mesh_watertight_SOURCES = tests/cgal/exact_mesh_watertight.cpp
+tests_cgal_exact_mesh_watertight_LDADD = $(PT_LIBS) -lmpfr -lgmp
 endif
-EXTRA_DIST += tests/cgal/exact_patch.cpp
+EXTRA_DIST += tests/cgal/exact_patch.cpp tests/cgal/exact_patch_aabb.cpp \
+	tests/cgal/exact_mesh_watertight.cpp
