@@ -13,9 +13,16 @@ check_PROGRAMS += tests/unit/test_mesh
 tests_unit_test_mesh_SOURCES = tests/unit/test_mesh.c
 tests_unit_test_mesh_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_mesh
+check_PROGRAMS += tests/unit/test_bspline
+tests_unit_test_bspline_SOURCES = tests/unit/test_bspline.c
+tests_unit_test_bspline_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_bspline
 # Exact mode (povtrace extension) against a converged tessellation.
 TESTS += tests/patch_exact.sh
 EXTRA_DIST += tests/patch_exact.sh scenes/patch_ext/exact.pov
+# bspline_patch (povtrace extension) against a converged tessellation.
+TESTS += tests/patch_bspline.sh
+EXTRA_DIST += tests/patch_bspline.sh scenes/patch_ext/bspline.pov
 # POV-Ray's teapot.inc in place (skips without povray-examples).
 TESTS += tests/patch_teapot.sh
 EXTRA_DIST += tests/patch_teapot.sh scenes/patch_ext/teapot.pov reference/patch_teapot.png

@@ -64,6 +64,9 @@
     /* bicubic_patch (issue 5) */ \
     K(BICUBIC_PATCH, "bicubic_patch") K(FLATNESS, "flatness") K(TYPE, "type") \
     K(U_STEPS, "u_steps") K(V_STEPS, "v_steps") K(ACCURACY, "accuracy") K(EXACT, "exact") \
+    /* povtrace extension (its items degree, knots_u, knots_v, control_points \
+     * are words only inside it, see src/lang/patch.c) */ \
+    K(BSPLINE_PATCH, "bspline_patch") \
     /* mesh and mesh2 (issue 5) */ \
     K(MESH, "mesh") K(MESH2, "mesh2") K(INSIDE_VECTOR, "inside_vector") \
     K(HIERARCHY, "hierarchy") K(VERTEX_VECTORS, "vertex_vectors") \

@@ -1,0 +1,5 @@
+// povtrace extension: knots must not decrease
+bspline_patch { degree 1, 1
+  knots_u { 0, 0, 2, 1 }
+  knots_v { 0, 0, 1, 1 }
+  control_points { 2, 2, <0,0,0>, <1,0,0>, <0,0,1>, <1,0,1> } }
