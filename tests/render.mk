@@ -12,3 +12,7 @@ check_PROGRAMS += tests/unit/test_area
 tests_unit_test_area_SOURCES = tests/unit/test_area.c
 tests_unit_test_area_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_area
+check_PROGRAMS += tests/unit/test_quadric
+tests_unit_test_quadric_SOURCES = tests/unit/test_quadric.c
+tests_unit_test_quadric_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_quadric

@@ -77,7 +77,7 @@
     K(RADIUS, "radius") K(TIGHTNESS, "tightness") K(ADAPTIVE, "adaptive") \
     K(JITTER, "jitter") K(CIRCULAR, "circular") K(ORIENT, "orient") \
     K(AREA_ILLUMINATION, "area_illumination") K(MEDIA_INTERACTION, "media_interaction") \
-    K(MEDIA_ATTENUATION, "media_attenuation")
+    K(MEDIA_ATTENUATION, "media_attenuation") K(QUADRIC, "quadric")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -111,7 +111,7 @@
     X("normal") X("normal_map") X("octaves") X("omega") \
     X("omnimax") X("onion") X("ovus") X("panoramic") \
     X("parametric") X("photons") X("pigment_map") X("planar") X("poly") \
-    X("prism") X("projected_through") X("quadric") X("quartic") \
+    X("prism") X("projected_through") X("quartic") \
     X("quick_color") X("radial") X("radiosity") X("rainbow") \
     X("ripples") X("sky_sphere") \
     X("sor") X("sphere_sweep") X("spherical") \

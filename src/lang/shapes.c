@@ -18,6 +18,7 @@ bool shape_starts(int k)
     case TOK_CYLINDER:
     case TOK_CONE:
     case TOK_TORUS:
+    case TOK_QUADRIC:
     case TOK_DISC:
     case TOK_POLYGON:
     case TOK_TRIANGLE:
@@ -145,6 +146,17 @@ Object *shape_parse_args(Parser *P, int kind, const Token *kw)
         double r = expr_float(P);
         bool sturm = lang_accept(P, TOK_STURM);
         return checked(P, torus_new(a, R, r, sturm));
+    }
+    case TOK_QUADRIC: {
+        /* quadric { <A,B,C>, <D,E,F>, <G,H,I>, J } */
+        Vec3 abc = expr_vector(P);
+        lang_expect(P, ',');
+        Vec3 def = expr_vector(P);
+        lang_expect(P, ',');
+        Vec3 ghi = expr_vector(P);
+        lang_expect(P, ',');
+        double j = expr_float(P);
+        return checked(P, quadric_new(a, abc, def, ghi, j));
     }
     case TOK_DISC: {
         /* disc { CENTRE, NORMAL, RADIUS [, HOLE] } */

@@ -69,6 +69,18 @@ typedef struct Disc {
     double radius, hole;
 } Disc;
 
+/* quadric { <A,B,C>, <D,E,F>, <G,H,I>, J } (quadric.c): the surface
+ * A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J = 0,
+ * inside where it is negative; unbounded. */
+extern const ObjectClass quadric_class;
+typedef struct Quadric {
+    Object base;
+    double a, b, c, d, e, f, g, h, i, j;
+} Quadric;
+Object *quadric_new(Arena *a, Vec3 abc, Vec3 def, Vec3 ghi, double j);
+/* The polynomial's value at object-space point p. */
+double quadric_eval(const Quadric *q, Vec3 p);
+
 /* Constructors: allocate in the arena, NULL only when it is out of memory.
  * A degenerate cylinder or cone (base == cap) and a zero disc normal give an
  * object that is never hit (the parser decides whether to warn). */

@@ -1,5 +1,5 @@
-// exact_prims.cpp — tests stage (CGAL exact check): the cylinder, cone, disc
-// and torus intersections of libpovtrace (object_intersect, object_normal)
+// exact_prims.cpp — tests stage (CGAL exact check): the cylinder, cone, disc,
+// torus and quadric intersections of libpovtrace (object_intersect, object_normal)
 // against the exact answer computed from the same double inputs.
 //
 // Exactness.  Every input (ray origin and direction, the primitive's stored
@@ -13,6 +13,7 @@
 //    The caps are the planes w.a = 0 and w.a = a.a: t is rational and the
 //    radius test is an exact comparison;
 //  - disc: t rational, the annulus test exact;
+//  - quadric: Q(o + t d) = A t^2 + 2 B t + C exactly; roots in MPFR;
 //  - torus: the quartic (|p|^2 + R^2 - r^2)^2 - 4 R^2 (px^2 + pz^2), p = o + t d,
 //    has exact rational coefficients; its real roots are counted exactly by a
 //    Sturm sequence over the rationals and located in MPFR (exact_roots.h),
@@ -41,6 +42,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <random>
 #include <string>
 
@@ -255,6 +257,79 @@ static Ref disc_ref(Vec3 o, Vec3 d, Vec3 c, Vec3 n, double rad, double hole)
     rt.lo = CGAL::to_double(tq - Q(rt.hi));
     rt.n = n;
     R.roots.push_back(rt);
+    return R;
+}
+
+// ---- quadric ----------------------------------------------------------------
+// Q(o + t d) = A t^2 + 2 B t + C with exact rational A, B, C from the stored
+// coefficients; roots in MPFR as for the conic wall.  Band: the
+// discriminant (BAND_D, as for the conics) and |A| <= BAND_D * (the sum of
+// |A|'s terms): a ray within rounding of an asymptotic direction, whose
+// far root is undecidable.
+
+static Ref quadric_ref(Vec3 o, Vec3 d, const Quadric *y)
+{
+    Ref R;
+    double Lc = maxabs3(o);
+    R.tband = BAND_T * (Lc + 1) / v3_len(d);
+    Q a = qv(y->a), b = qv(y->b), c = qv(y->c), e = qv(y->e), f = qv(y->f), dd = qv(y->d);
+    Q dx = qv(d.x), dy = qv(d.y), dz = qv(d.z), ox = qv(o.x), oy = qv(o.y), oz = qv(o.z);
+    Q A = a * dx * dx + b * dy * dy + c * dz * dz + dd * dx * dy + e * dx * dz + f * dy * dz;
+    Q B = a * ox * dx + b * oy * dy + c * oz * dz +
+          (dd * (ox * dy + oy * dx) + e * (ox * dz + oz * dx) + f * (oy * dz + oz * dy)) / Q(2) +
+          (qv(y->g) * dx + qv(y->h) * dy + qv(y->i) * dz) / Q(2);
+    Q C = a * ox * ox + b * oy * oy + c * oz * oz + dd * ox * oy + e * ox * oz + f * oy * oz +
+          qv(y->g) * ox + qv(y->h) * oy + qv(y->i) * oz + qv(y->j);
+    double Aabs = std::fabs(y->a) * d.x * d.x + std::fabs(y->b) * d.y * d.y +
+                  std::fabs(y->c) * d.z * d.z + std::fabs(y->d * d.x * d.y) +
+                  std::fabs(y->e * d.x * d.z) + std::fabs(y->f * d.y * d.z);
+    if (CGAL::sign(A) != 0 && CGAL::abs(A) <= Q(BAND_D * Aabs))
+        R.band = true;
+    Q Dq = B * B - A * C;
+    if (CGAL::abs(Dq) <= Q(BAND_D) * (B * B + CGAL::abs(A * C)))
+        R.band = true;
+    mpfr_t mA, mC, D, sq, q, t0, t1, tmp;
+    mpfr_inits2(EXACT_PREC, mA, mC, D, sq, q, t0, t1, tmp, (mpfr_ptr)0);
+    std::vector<mpfr_ptr> ts;
+    if (CGAL::sign(A) == 0) {
+        if (CGAL::sign(B) != 0) {
+            mpfr_set_q(t0, (-C / (Q(2) * B)).mpq(), MPFR_RNDN);
+            ts.push_back(t0);
+        }
+    } else if (CGAL::sign(Dq) >= 0) {
+        mpfr_set_q(D, Dq.mpq(), MPFR_RNDN);
+        mpfr_set_q(mA, A.mpq(), MPFR_RNDN);
+        mpfr_set_q(mC, C.mpq(), MPFR_RNDN);
+        mpfr_set_q(q, B.mpq(), MPFR_RNDN);
+        mpfr_sqrt(sq, D, MPFR_RNDN);
+        if (mpfr_sgn(q) >= 0)
+            mpfr_add(q, q, sq, MPFR_RNDN);
+        else
+            mpfr_sub(q, q, sq, MPFR_RNDN);
+        mpfr_neg(q, q, MPFR_RNDN);
+        if (mpfr_zero_p(q)) {
+            mpfr_set_zero(t0, 1);
+            mpfr_set_zero(t1, 1);
+        } else {
+            mpfr_div(t0, q, mA, MPFR_RNDN);
+            mpfr_div(t1, mC, q, MPFR_RNDN);
+        }
+        ts.push_back(t0);
+        ts.push_back(t1);
+    }
+    for (mpfr_ptr tr : ts) {
+        Root rt;
+        rt.hi = mpfr_get_d(tr, MPFR_RNDN);
+        mpfr_sub_d(tmp, tr, rt.hi, MPFR_RNDN);
+        rt.lo = mpfr_get_d(tmp, MPFR_RNDN);
+        Vec3 p = mpfr_point_minus(tr, o, d, v3(0, 0, 0));
+        rt.n = v3(2 * y->a * p.x + y->d * p.y + y->e * p.z + y->g,
+                  2 * y->b * p.y + y->d * p.x + y->f * p.z + y->h,
+                  2 * y->c * p.z + y->e * p.x + y->f * p.y + y->i);
+        R.roots.push_back(rt);
+    }
+    mpfr_clears(mA, mC, D, sq, q, t0, t1, tmp, (mpfr_ptr)0);
+    std::sort(R.roots.begin(), R.roots.end(), [](const Root &x, const Root &y) { return x.t() < y.t(); });
     return R;
 }
 
@@ -619,6 +694,163 @@ static Case f_thin(Kind k, long)
     return c;
 }
 
+// ---- quadric ray families ---------------------------------------------------------
+// A random quadric (p - c)^T M (p - c) + l.(p - c) + j, M = R diag(lam) R^T
+// with R a random rotation: ellipsoids, hyperboloids of one and two
+// sheets, elliptic and hyperbolic paraboloids, cylinders and cones, of size
+// about s around c; expanded to the ten stored coefficients.
+struct QCase {
+    Quadric q;
+    Vec3 c, o, d;
+    double size;
+};
+
+static QCase rand_quadric(double s)
+{
+    QCase k;
+    memset(&k.q, 0, sizeof k.q);
+    Vec3 u = rand_unit(), v = perp_unit(u), w = v3_cross(u, v);
+    Vec3 R[3] = {u, v, w};
+    double lam[3], l[3] = {0, 0, 0}, j;
+    int type = (int)U(0, 6);
+    for (int i = 0; i < 3; i++)
+        lam[i] = U(0.3, 2);
+    switch (type) {
+    case 0: j = -U(0.5, 2); break;                             // ellipsoid
+    case 1: lam[2] = -lam[2]; j = -U(0.2, 1); break;           // one sheet
+    case 2: lam[1] = -lam[1]; lam[2] = -lam[2]; j = -U(0.2, 1); break; // two sheets
+    case 3: lam[2] = 0; l[2] = U(-2, 2); j = U(-1, 1); break;  // paraboloids
+    case 4: lam[2] = 0; j = -U(0.3, 1.5); break;               // cylinder
+    default: lam[2] = -lam[2]; j = U(0, 1) < 0.5 ? 0.0 : -U(0.01, 0.1); break; // cone
+    }
+    if (type == 3 && U(0, 1) < 0.5)
+        lam[1] = -lam[1];
+    // M = sum lam_i R_i R_i^T, scaled 1/s^2; linear part 1/s
+    double M[3][3] = {{0}};
+    for (int i = 0; i < 3; i++) {
+        double r[3] = {R[i].x, R[i].y, R[i].z};
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++)
+                M[a][b] += lam[i] * r[a] * r[b] / (s * s);
+    }
+    Vec3 L = v3_scale(v3_add(v3_add(v3_scale(u, l[0]), v3_scale(v, l[1])), v3_scale(w, l[2])), 1 / s);
+    Vec3 c = v3_scale(rand_in(-2, 2), s);
+    // expand (p - c)^T M (p - c) + L.(p - c) + j
+    double cc[3] = {c.x, c.y, c.z}, Lc[3] = {L.x, L.y, L.z}, lin[3];
+    for (int a = 0; a < 3; a++) {
+        lin[a] = Lc[a];
+        for (int b = 0; b < 3; b++)
+            lin[a] -= 2 * M[a][b] * cc[b];
+    }
+    double cMc = 0;
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++)
+            cMc += cc[a] * M[a][b] * cc[b];
+    k.q.a = M[0][0], k.q.b = M[1][1], k.q.c = M[2][2];
+    k.q.d = 2 * M[0][1], k.q.e = 2 * M[0][2], k.q.f = 2 * M[1][2];
+    k.q.g = lin[0], k.q.h = lin[1], k.q.i = lin[2];
+    k.q.j = cMc - v3_dot(L, c) + j;
+    k.c = c;
+    k.size = 2 * s;
+    return k;
+}
+
+static QCase q_random_s(double s)
+{
+    QCase k = rand_quadric(s);
+    k.o = v3_madd(k.c, rand_unit(), k.size * U(1, 8));
+    k.d = v3_norm(v3_sub(v3_madd(k.c, rand_unit(), 0.6 * k.size * std::cbrt(U(0, 1))), k.o));
+    return k;
+}
+static QCase q_random(long) { return q_random_s(1); }
+static QCase q_tiny(long) { return q_random_s(1e-4); }
+static QCase q_huge(long) { return q_random_s(1e4); }
+static QCase q_far(long)
+{
+    QCase k = rand_quadric(1);
+    k.o = v3_madd(k.c, rand_unit(), 1e6);
+    k.d = v3_norm(v3_sub(v3_madd(k.c, rand_unit(), 0.6 * k.size * std::cbrt(U(0, 1))), k.o));
+    return k;
+}
+static Vec3 q_grad(const Quadric *q, Vec3 p)
+{
+    return v3(2 * q->a * p.x + q->d * p.y + q->e * p.z + q->g,
+              2 * q->b * p.y + q->d * p.x + q->f * p.z + q->h,
+              2 * q->c * p.z + q->e * p.x + q->f * p.y + q->i);
+}
+// A point p near the centre made a surface point by choosing J (rounded).
+static Vec3 q_on_surface(QCase &k)
+{
+    Vec3 p = v3_madd(k.c, rand_unit(), k.size * U(0.1, 0.5));
+    k.q.j = 0;
+    k.q.j = -quadric_eval(&k.q, p);
+    return p;
+}
+// From a surface point, inward or outward, |cos| >= 0.1 with the gradient.
+static QCase q_surface(long i)
+{
+    QCase k = rand_quadric(1);
+    k.o = q_on_surface(k);
+    Vec3 n = v3_norm(q_grad(&k.q, k.o)), d;
+    do
+        d = rand_unit();
+    while (std::fabs(v3_dot(d, n)) < 0.1);
+    if ((i % 2 == 0) == (v3_dot(d, n) > 0))
+        d = v3_neg(d);
+    k.d = d;
+    return k;
+}
+// Perpendicular to the gradient at a surface point, offset by 1e-12..1e-9.
+static QCase q_grazing(long)
+{
+    QCase k = rand_quadric(1);
+    Vec3 p = q_on_surface(k);
+    Vec3 n = v3_norm(q_grad(&k.q, p));
+    double e = std::pow(10.0, U(-12, -9)) * (U(0, 1) < 0.5 ? -1 : 1) * k.size;
+    Vec3 t = v3_norm(v3_cross(n, rand_unit()));
+    k.d = t;
+    k.o = v3_madd(v3_madd(p, n, e), t, -U(2, 10) * k.size);
+    return k;
+}
+// Exact tangency, dyadic data: the sphere |p|^2 = r^2 and the ray along x
+// through (., 0, r).
+static QCase q_tangent(long i)
+{
+    QCase k;
+    memset(&k.q, 0, sizeof k.q);
+    double r = std::ldexp((double)(1 + i % 15), -3);
+    k.q.a = k.q.b = k.q.c = 1;
+    k.q.j = -r * r;
+    k.c = v3(0, 0, 0);
+    k.size = 2 * r;
+    k.o = v3(-8, 0, (i % 2 ? 1 : -1) * r);
+    k.d = v3(1, 0, 0);
+    return k;
+}
+// Along an asymptotic direction (qa = 0 exactly): the hyperboloid
+// x^2 + y^2 - z^2 = 1/4 and d = (1, 0, 1); one root, or none.
+static QCase q_asymptote(long)
+{
+    QCase k;
+    memset(&k.q, 0, sizeof k.q);
+    k.q.a = k.q.b = 1;
+    k.q.c = -1;
+    k.q.j = -0.25;
+    k.c = v3(0, 0, 0);
+    k.size = 2;
+    k.o = v3(std::ldexp(std::floor(U(-64, 64)), -4), std::ldexp(std::floor(U(-64, 64)), -4),
+             std::ldexp(std::floor(U(-64, 64)), -4));
+    k.d = v3(1, 0, 1);
+    return k;
+}
+
+struct QFam {
+    const char *name;
+    bool ordinary, needs_hits;
+    long n;
+    QCase (*gen)(long i);
+};
+
 struct Fam {
     const char *name;
     bool ordinary, needs_hits;
@@ -678,8 +910,31 @@ int main(int argc, char **argv)
             arena_free(&arena);
             arena_init(&arena);
         }
+    const QFam qfams[] = {
+        {"random", true, true, 100000, q_random},   {"grazing", false, true, 10000, q_grazing},
+        {"tangent", false, false, 2000, q_tangent}, {"surface", true, true, 10000, q_surface},
+        {"far_1e6", true, true, 10000, q_far},      {"tiny_1e-4", true, true, 10000, q_tiny},
+        {"huge_1e4", true, true, 10000, q_huge},    {"asymptote", true, true, 6000, q_asymptote},
+    };
+    for (const QFam &f : qfams) {
+        Stats st{"quadric", f.name, f.ordinary, f.needs_hits};
+        long n = std::max(1L, (long)(f.n * scale));
+        for (long i = 0; i < n; i++) {
+            QCase k = f.gen(i);
+            Object *obj = quadric_new(&arena, v3(k.q.a, k.q.b, k.q.c), v3(k.q.d, k.q.e, k.q.f),
+                                      v3(k.q.g, k.q.h, k.q.i), k.q.j);
+            if (!obj) {
+                fprintf(stderr, "out of memory\n");
+                return 99;
+            }
+            check_ray(obj, k.o, k.d, quadric_ref(k.o, k.d, (const Quadric *)obj), st);
+        }
+        all.push_back(st);
+        arena_free(&arena);
+        arena_init(&arena);
+    }
     arena_free(&arena);
-    printf("exact check: cylinder, cone, disc, torus vs exact arithmetic (CGAL::Gmpq, MPFR %d bits)\n",
+    printf("exact check: cylinder, cone, disc, torus, quadric vs exact arithmetic (CGAL::Gmpq, MPFR %d bits)\n",
            (int)EXACT_PREC);
     printf("pass: no missed/false hits outside the band; ordinary families |dt|/t <= %.0e, normal "
            "angle <= %.0e rad\n", T_BOUND, NORMAL_BOUND);

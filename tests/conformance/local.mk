@@ -32,6 +32,7 @@ CONFORMANCE_SCENES = \
 	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
 	scenes/phong.pov \
+	scenes/quadric.pov \
 	scenes/reflection.pov \
 	scenes/scale_1e-4.pov \
 	scenes/scale_1e6.pov \

@@ -1,2 +1,0 @@
-#version 3.7;
-#include "shapes.inc"
