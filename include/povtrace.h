@@ -89,6 +89,11 @@ typedef struct PtOptions {
     /* A directory #fopen may use besides the scene's own (the output
      * file's); NULL: only the scene's directory. */
     const char *output_dir;
+    /* Language version in force before the scene's first #version (+MV,
+     * Version=); 0 = 3.7.  Under 3.1 or lower a #declare of a float
+     * needs no ';' and a camera's negative up with look_at stays a
+     * vertical flip. */
+    double language_version;
 } PtOptions;
 
 typedef struct PtScene PtScene;   /* opaque: a parsed, ready-to-render scene */

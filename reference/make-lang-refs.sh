@@ -5,7 +5,8 @@
 # not depend on a live POV-Ray run.  With --check, re-runs POV-Ray and fails
 # when a recorded file is stale.  Switches: -D +W320 +H240 +O/dev/null; the
 # messages kept are those between POV-Ray's "[Parsing...]" banner and its
-# first warning or statistics line.
+# first warning or statistics line, leaving out the warnings #render and
+# #statistics give (compare.sh leaves out povtrace's).
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(dirname "$here")
 povray=${POVRAY:-povray}
@@ -15,8 +16,20 @@ command -v "$povray" >/dev/null 2>&1 || { echo "make-lang-refs: $povray not inst
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 status=0
+# drop_render_warnings: POV-Ray's warning at each #render/#statistics
+# (wrapped over several lines; its text is then #debug output, kept).
+drop_render_warnings() {
+    awk '
+    function flush() { t = buf; gsub(/\n ?/, " ", t)
+        if (t !~ /#render and #statistics streams are no longer available/) print buf
+        inblk = 0 }
+    inblk { buf = buf "\n" $0; if ($0 ~ /\.$/) flush(); next }
+    /^File / { buf = $0; inblk = 1; if ($0 ~ /\.$/) flush(); next }
+    { print }
+    END { if (inblk) print buf }'
+}
 pov_messages() {
-    (cd "$tmp" && "$povray" -D +W320 +H240 "+I$1" +O/dev/null 2>&1) |
+    (cd "$tmp" && "$povray" -D +W320 +H240 "+I$1" +O/dev/null 2>&1) | drop_render_warnings |
         sed -n '/^==== \[Parsing\.\.\.\]/,/Parse Warning\|^Parser Statistics\|Parse Error\|^---------/p' |
         sed '1d;$d'
 }

@@ -60,6 +60,8 @@ static int parse(const char *name, const char *text, size_t len, const PtOptions
         scene_free(s);
         return code;
     }
+    if (opt && opt->language_version > 0)
+        s->globals.version = opt->language_version;
     lang_intern_keywords(P);
     int f = lang_lex_file(P, name, text, len, NULL);
     lang_stream_push(P, f);

@@ -87,11 +87,11 @@ Value *array_lvalue(Parser *P, Array *a)
             lang_error(P, "'[' expected: the array has %d dimension%s", a->ndims,
                        a->ndims == 1 ? "" : "s");
         lang_advance(P);
-        int save = P->no_gt;
-        P->no_gt = 0;
+        bool save = P->rel;
+        P->rel = false;
         Token at = P->tok;
         double f = expr_float(P);
-        P->no_gt = save;
+        P->rel = save;
         int i = (int)f;
         if (f < 0 || i >= a->dims[d])
             lang_error_at(P, &at, PT_ERR_PARSE, "array index %g out of range 0..%d", f,

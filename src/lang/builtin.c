@@ -208,13 +208,13 @@ const char *str_parse(Parser *P)
     lang_error(P, "string expected but found %s", lang_describe(&t, b, sizeof b));
 }
 
-/* A string argument inside a call: '>' is a comparison again. */
+/* A string argument inside a call: top-level rules (no comparisons). */
 static const char *str_arg(Parser *P)
 {
-    int save = P->no_gt;
-    P->no_gt = 0;
+    bool save = P->rel;
+    P->rel = false;
     const char *s = str_parse(P);
-    P->no_gt = save;
+    P->rel = save;
     return s;
 }
 
@@ -300,15 +300,15 @@ static int floats(Parser *P, const Token *fn, double *a, int min, int max)
 {
     Token open;
     open_paren(P, &open);
-    int save = P->no_gt;
-    P->no_gt = 0;
+    bool save = P->rel;
+    P->rel = false;
     int n = 0;
     do {
         if (n == max)
             lang_error(P, "too many arguments to '%s'", lang_kind_name(fn->kind));
         a[n++] = expr_float(P);
     } while (lang_accept(P, ','));
-    P->no_gt = save;
+    P->rel = save;
     if (n < min)
         lang_error(P, "'%s' needs at least %d arguments", lang_kind_name(fn->kind), min);
     close_paren(P, fn, &open);
@@ -361,15 +361,15 @@ Num builtin_call(Parser *P)
     }
     case TOK_VAXIS_ROTATE: {
         open_paren(P, &open);
-        int save = P->no_gt;
-        P->no_gt = 0;
+        bool save = P->rel;
+        P->rel = false;
         Vec3 v = expr_vector(P);
         lang_expect(P, ',');
         Token at = P->tok;
         Vec3 ax = expr_vector(P);
         lang_expect(P, ',');
         double ang = expr_float(P);
-        P->no_gt = save;
+        P->rel = save;
         close_paren(P, &fn, &open);
         if (v3_len(ax) == 0.0)
             lang_error_at(P, &at, PT_ERR_PARSE, "vaxis_rotate about a zero-length axis");

@@ -1,4 +1,5 @@
-/* dirio.c — lang stage: the directives that talk to the outside: #debug
+/* dirio.c — lang stage: the directives that talk to the outside: #debug,
+ * #render and #statistics (deprecated aliases of #debug, with a warning)
  * and #warning (handed to PtOptions.message, never printed here), #error,
  * and #fopen #read #write #fclose, which may only use files in the
  * scene's directory or PtOptions.output_dir (anything else is refused
@@ -256,19 +257,30 @@ static void do_write(Parser *P)
     lang_expect_close(P, ')', "#write", &open);
 }
 
+/* The deprecated streams' warning (the lang tests filter it by this text). */
+#define RENDER_STREAM_WARNING \
+    "#render and #statistics streams are deprecated: the text goes to #debug"
+
+/* A warning message "file:line:col: warning: m" at directive d. */
+static void warn_at(Parser *P, const Token *d, const char *m)
+{
+    const SourceFile *f = P->files[d->file];
+    size_t n = strlen(m) + strlen(f->name) + 64;
+    char *t = lang_tmp_alloc(P, n);
+    snprintf(t, n, "%s:%d:%d: warning: %s\n", f->name, d->line, d->col, m);
+    send(P, PT_MSG_WARNING, t);
+}
+
 void dirio_directive(Parser *P, const Token *d)
 {
     switch (d->sub) {
     case DIR_DEBUG: send(P, PT_MSG_DEBUG, message_arg(P)); return;
-    case DIR_WARNING: {
-        const char *m = message_arg(P);
-        const SourceFile *f = P->files[d->file];
-        size_t n = strlen(m) + strlen(f->name) + 64;
-        char *t = lang_tmp_alloc(P, n);
-        snprintf(t, n, "%s:%d:%d: warning: %s\n", f->name, d->line, d->col, m);
-        send(P, PT_MSG_WARNING, t);
+    case DIR_RENDER: case DIR_STATISTICS:
+        /* POV-Ray 3.7 warns at each use and sends the text to #debug. */
+        warn_at(P, d, RENDER_STREAM_WARNING);
+        send(P, PT_MSG_DEBUG, message_arg(P));
         return;
-    }
+    case DIR_WARNING: warn_at(P, d, message_arg(P)); return;
     case DIR_ERROR: {
         const char *m = message_arg(P);
         lang_error_at(P, d, PT_ERR_PARSE, "#error: %s", m);

@@ -2,6 +2,12 @@
  * Floats, 2- to 5-component vectors and colours (5 components) share one
  * value type (Num) and one precedence-climbing evaluator with POV-Ray's
  * operators: unary + - !, then * /, + -, comparisons, &, |, and ?:.
+ * As in POV-Ray (measured with 3.7), comparisons, & | and ?: exist only
+ * inside parentheses (P->rel): at top level, in a vector literal and in
+ * an argument list, '<' starts a vector and '>' closes one, so
+ * `<0,0,0> <1,0,0>` is two vectors and `1 < 2` ends after the 1.  The
+ * argument of a one-argument function (`sin(1 < 2)`) is parenthesised
+ * and so allows them.
  * A float meeting a vector is promoted to every component; a shorter
  * vector meeting a longer one is padded with zeros. */
 #include <math.h>
@@ -70,10 +76,9 @@ static void need_float(Parser *P, const Num *n, const Token *at, const char *wha
 static int binary_level(const Parser *P, int kind)
 {
     switch (kind) {
-    case '|': return 1;
-    case '&': return 2;
-    case '<': case TOK_LE: case '=': case TOK_NE: case TOK_GE: return 3;
-    case '>': return P->no_gt ? 0 : 3;
+    case '|': return P->rel ? 1 : 0;
+    case '&': return P->rel ? 2 : 0;
+    case '<': case TOK_LE: case '=': case TOK_NE: case TOK_GE: case '>': return P->rel ? 3 : 0;
     case '+': case '-': return 4;
     case '*': case '/': return 5;
     default: return 0;
@@ -221,14 +226,14 @@ static int float_args(Parser *P, const Token *fn, double *out, int min, int max)
     Token open = P->tok;
     lang_expect(P, '(');
     int n = 0;
-    int save = P->no_gt;
-    P->no_gt = 0;
+    bool save = P->rel;
+    P->rel = max == 1;
     do {
         if (n == max)
             lang_error(P, "too many arguments to '%s'", lang_kind_name(fn->kind));
         out[n++] = expr_float(P);
     } while (lang_accept(P, ','));
-    P->no_gt = save;
+    P->rel = save;
     if (n < min)
         lang_error(P, "'%s' needs %d arguments", lang_kind_name(fn->kind), min);
     lang_expect_close(P, ')', lang_kind_name(fn->kind), &open);
@@ -239,14 +244,14 @@ static void vector_args(Parser *P, const Token *fn, Vec3 *out, int n)
 {
     Token open = P->tok;
     lang_expect(P, '(');
-    int save = P->no_gt;
-    P->no_gt = 0;
+    bool save = P->rel;
+    P->rel = false;
     for (int i = 0; i < n; i++) {
         if (i)
             lang_expect(P, ',');
         out[i] = expr_vector(P);
     }
-    P->no_gt = save;
+    P->rel = save;
     lang_expect_close(P, ')', lang_kind_name(fn->kind), &open);
 }
 
@@ -368,15 +373,18 @@ static void set_vec(Num *out, int dim, double a, double b, double c, double d)
     out->v[4] = 0.0;
 }
 
-/* '<' EXPR { ',' EXPR } '>'   (2 to 5 float components) */
+/* '<' EXPR { [','] EXPR } '>'   (2 to 5 float components)
+ * Commas are optional, as in POV-Ray: `<0.95 0.95 0.95>`.  A sign after
+ * a component is the binary operator, so `<1 -1 0>` is <0, 0> (POV-Ray
+ * 3.7 gives the same). */
 static void vector_literal(Parser *P, Num *out)
 {
     Token open = P->tok;
     lang_advance(P);
     Num n = {0, false, {0}};
-    int save = P->no_gt;
-    P->no_gt = 1;
-    do {
+    bool save = P->rel;
+    P->rel = false;
+    for (;;) {
         if (n.dim == 5)
             lang_error(P, "a vector has at most 5 components");
         Token at = P->tok;
@@ -385,8 +393,10 @@ static void vector_literal(Parser *P, Num *out)
         if (c.dim != 1)
             need_float(P, &c, &at, "a vector component");
         n.v[n.dim++] = c.v[0];
-    } while (lang_accept(P, ','));
-    P->no_gt = save;
+        if (!lang_accept(P, ',') && (P->tok.kind == '>' || !expr_starts(P)))
+            break;
+    }
+    P->rel = save;
     if (n.dim < 2)
         lang_error(P, "a vector needs at least 2 components ('<' at line %d)", open.line);
     lang_expect_close(P, '>', "<", &open);
@@ -447,10 +457,10 @@ static void primary(Parser *P, Num *out)
         Token open = P->tok;
         lang_enter(P);
         lang_advance(P);
-        int save = P->no_gt;
-        P->no_gt = 0;
+        bool save = P->rel;
+        P->rel = true;
         ternary(P, out);
-        P->no_gt = save;
+        P->rel = save;
         lang_expect_close(P, ')', "(", &open);
         lang_leave(P);
         return;
@@ -607,7 +617,7 @@ static void ternary(Parser *P, Num *c)
 {
     Token at = P->tok;
     binary(P, 1, c);
-    if (P->tok.kind == '?') {
+    if (P->tok.kind == '?' && P->rel) {
         need_float(P, c, &at, "the condition of '?:'");
         lang_enter(P);
         lang_advance(P);

@@ -429,8 +429,8 @@ Num func_call_expr(Parser *P, const PtFunc *f)
     lang_expect(P, '(');
     double a[FUNC_MAX_PARAMS];
     int n = 0;
-    int save = P->no_gt;
-    P->no_gt = 0;
+    bool save = P->rel;
+    P->rel = false;
     if (P->tok.kind != ')') {
         do {
             if (n == FUNC_MAX_PARAMS)
@@ -438,7 +438,7 @@ Num func_call_expr(Parser *P, const PtFunc *f)
             a[n++] = expr_float(P);
         } while (lang_accept(P, ','));
     }
-    P->no_gt = save;
+    P->rel = save;
     lang_expect_close(P, ')', name.str, &open);
     if (n != f->nparams)
         lang_error_at(P, &name, PT_ERR_PARSE, "function '%s' takes %d argument%s, not %d",

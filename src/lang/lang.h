@@ -162,6 +162,10 @@ enum {
     LANG_MAX_FILES = 32    /* #fopen handles open at once */
 };
 
+/* From this language version on a #declare of a float, vector or colour
+ * needs its ';' (POV-Ray 3.7's rule; 3.1 and older did not). */
+#define LANG_SEMICOLON_VERSION 3.5
+
 typedef struct Cursor {
     const Token *toks;   /* P->files[file]->toks (fixed once a file is lexed) */
     int file, pos;
@@ -208,7 +212,9 @@ typedef struct Parser {
     int hold_cur;              /* ... in this cursor (a macro body runs its own) */
     bool no_macro;             /* next advance: a macro name is not expanded */
     int nomac_cur, nomac_pos;  /* nor the token at this cursor depth/index */
-    int no_gt;                 /* > closes a vector literal, not a comparison */
+    bool rel;                  /* comparisons, & | and ?: allowed: as in POV-Ray, only
+                                  inside parentheses (not at top level, in a
+                                  vector literal or in a list of arguments) */
     const char *expect;        /* "float", "vector", "colour": for type errors */
     bool version_set;          /* a #version was given */
     bool gamma_set;            /* assumed_gamma was given */
@@ -265,6 +271,8 @@ static inline bool lang_accept(Parser *P, int kind)
     lang_advance(P);
     return true;
 }
+/* POV-Ray's separator between items: a comma is optional. */
+static inline void lang_comma(Parser *P) { lang_accept(P, ','); }
 /* Consume kind or fail with "'x' expected but found ...". */
 static inline void lang_expect(Parser *P, int kind)
 {
@@ -335,7 +343,8 @@ void macro_invoke(Parser *P, const Macro *m);
 /* The call of `note` has ended (P->chain has moved up past it): recycle
  * it once no chain in P reaches it. */
 void macro_note_retire(Parser *P, MacroNote *note);
-/* #debug #warning #error #fopen #fclose #read #write (lookahead after d). */
+/* #debug #render #statistics #warning #error #fopen #fclose #read #write
+ * (lookahead after d). */
 void dirio_directive(Parser *P, const Token *d);
 void dirio_close_all(Parser *P);
 

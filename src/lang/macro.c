@@ -9,7 +9,7 @@
 
 #include "lang/lang.h"
 
-/* MACRO_DEF = '#macro' IDENT '(' [ PARAM { ',' PARAM } ] ')' BODY '#end'
+/* MACRO_DEF = '#macro' IDENT '(' [ PARAM { [','] PARAM } ] ')' BODY '#end'
  * PARAM = [ 'optional' ] IDENT
  * The lookahead is the #macro token; the tokens are read raw from the
  * cursor (nothing in a definition is executed or expanded). */
@@ -24,20 +24,16 @@ void macro_define(Parser *P, const Token *d)
     if (t[c->pos].kind != '(')
         lang_error_at(P, &t[c->pos], PT_ERR_PARSE, "'(' expected after the macro name '%s'",
                       name->str);
-    Token open = t[c->pos++];
+    c->pos++; /* the ( */
     Macro *m = lang_tmp_alloc(P, sizeof *m);
     m->name = name->id;
     m->at = *name;
     m->file = c->file;
     int cap = 0;
     while (t[c->pos].kind != ')') {
-        if (m->nparams > 0) {
-            if (t[c->pos].kind != ',')
-                lang_error_at(P, &t[c->pos], PT_ERR_PARSE,
-                              "',' or ')' expected in the parameters of macro '%s' (opened at "
-                              "line %d)", name->str, open.line);
+        /* POV-Ray takes the commas as optional (ASE writes `TRANS FIN`). */
+        if (m->nparams > 0 && t[c->pos].kind == ',')
             c->pos++;
-        }
         bool opt = false;
         if (t[c->pos].kind == TOK_IDENT && strcmp(t[c->pos].str, "optional") == 0 &&
             t[c->pos + 1].kind == TOK_IDENT) {
@@ -128,7 +124,7 @@ static bool arg_ends_after_lookahead(Parser *P)
     return k == ',' || k == ')';
 }
 
-/* CALL = IDENT '(' [ ARG ] { ',' [ ARG ] } ')'   ARG = RVALUE
+/* CALL = IDENT '(' [ ARG ] { [','] [ ARG ] } ')'   ARG = RVALUE (commas optional)
  * The lookahead is the macro's name.  On return the lookahead is the
  * first token of the body (or what follows the call if it is empty). */
 void macro_invoke(Parser *P, const Macro *m)
@@ -156,8 +152,8 @@ void macro_invoke(Parser *P, const Macro *m)
     memset(args, 0, (size_t)n * sizeof *args);
     memset(refs, 0, (size_t)n * sizeof *refs);
     int got = 0;
-    int save_gt = P->no_gt;
-    P->no_gt = 0;
+    bool save_gt = P->rel;
+    P->rel = false;
     for (;;) {
         if (P->tok.kind == ')' && got == 0)
             break;
@@ -178,14 +174,12 @@ void macro_invoke(Parser *P, const Macro *m)
         got++;
         if (P->tok.kind == ')')
             break;
-        if (P->tok.kind != ',') {
-            char b[128];
-            lang_error(P, "',' or ')' expected in the call of macro '%s' but found %s",
-                       m->name->name, lang_describe(&P->tok, b, sizeof b));
-        }
-        lang_advance(P);
+        if (P->tok.kind == TOK_EOF)
+            lang_error(P, "',' or ')' expected in the call of macro '%s' but found end of file",
+                       m->name->name);
+        lang_comma(P); /* optional between arguments, as in POV-Ray */
     }
-    P->no_gt = save_gt;
+    P->rel = save_gt;
     for (int i = got; i < n; i++)
         if (!m->optional[i])
             lang_error_at(P, &call, PT_ERR_PARSE,

@@ -62,7 +62,7 @@ static void skip_uv_vectors(Parser *P)
 {
     for (int k = 0; k < 3; k++) {
         if (k)
-            lang_expect(P, ',');
+            lang_comma(P);
         (void)expr_vector(P);
     }
 }
@@ -109,10 +109,10 @@ static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, TexGrow *gx, 
     Vec3 p[3], n[3];
     for (int k = 0; k < 3; k++) {
         if (k)
-            lang_expect(P, ',');
+            lang_comma(P);
         p[k] = expr_vector(P);
         if (smooth) {
-            lang_expect(P, ',');
+            lang_comma(P);
             n[k] = expr_vector(P);
         }
     }

@@ -132,7 +132,7 @@ Object *obj_parse(Parser *P)
     switch (kw.kind) {
     case TOK_SPHERE: {
         Vec3 c = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Token rt = P->tok;
         double r = expr_float(P);
         (void)rt;
@@ -144,7 +144,7 @@ Object *obj_parse(Parser *P)
         Vec3 n = expr_vector(P);
         if (v3_len(n) == 0.0)
             lang_error_at(P, &nt, PT_ERR_PARSE, "the normal of a plane must not be zero");
-        lang_expect(P, ',');
+        lang_comma(P);
         double d = expr_float(P);
         /* POV-Ray normalises the normal and keeps the distance as given. */
         o = checked(P, plane_new(a, v3_norm(n), d));
@@ -152,7 +152,7 @@ Object *obj_parse(Parser *P)
     }
     case TOK_BOX: {
         Vec3 c1 = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Vec3 c2 = expr_vector(P);
         o = checked(P, box_new(a, c1, c2));
         break;

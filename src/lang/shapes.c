@@ -92,7 +92,7 @@ static Object *parse_polygon(Parser *P)
     int n = (int)fn;
     Vec3 *pts = lang_tmp_alloc(P, (size_t)n * sizeof *pts);
     for (int i = 0; i < n; i++) {
-        lang_expect(P, ',');
+        lang_comma(P);
         pts[i] = parse_point(P);
     }
     PolygonStatus st;
@@ -120,9 +120,9 @@ Object *shape_parse_args(Parser *P, int kind, const Token *kw)
     case TOK_CYLINDER: {
         /* cylinder { BASE, CAP, RADIUS [open] } */
         Vec3 b = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Vec3 c = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         double r = expr_float(P);
         bool open = lang_accept(P, TOK_OPEN);
         return checked(P, cylinder_new(a, b, c, r, open));
@@ -130,11 +130,11 @@ Object *shape_parse_args(Parser *P, int kind, const Token *kw)
     case TOK_CONE: {
         /* cone { BASE, RBASE, CAP, RCAP [open] } */
         Vec3 b = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         double rb = expr_float(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Vec3 c = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         double rc = expr_float(P);
         bool open = lang_accept(P, TOK_OPEN);
         return checked(P, cone_new(a, b, rb, c, rc, open));
@@ -142,7 +142,7 @@ Object *shape_parse_args(Parser *P, int kind, const Token *kw)
     case TOK_TORUS: {
         /* torus { MAJOR, MINOR [sturm] } */
         double R = expr_float(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         double r = expr_float(P);
         bool sturm = lang_accept(P, TOK_STURM);
         return checked(P, torus_new(a, R, r, sturm));
@@ -150,20 +150,20 @@ Object *shape_parse_args(Parser *P, int kind, const Token *kw)
     case TOK_QUADRIC: {
         /* quadric { <A,B,C>, <D,E,F>, <G,H,I>, J } */
         Vec3 abc = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Vec3 def = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Vec3 ghi = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         double j = expr_float(P);
         return checked(P, quadric_new(a, abc, def, ghi, j));
     }
     case TOK_DISC: {
         /* disc { CENTRE, NORMAL, RADIUS [, HOLE] } */
         Vec3 c = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Vec3 n = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         double r = expr_float(P);
         double hole = 0.0;
         if (lang_accept(P, ','))
@@ -174,9 +174,9 @@ Object *shape_parse_args(Parser *P, int kind, const Token *kw)
     case TOK_TRIANGLE: {
         /* triangle { P1, P2, P3 } */
         Vec3 p0 = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Vec3 p1 = expr_vector(P);
-        lang_expect(P, ',');
+        lang_comma(P);
         Vec3 p2 = expr_vector(P);
         return checked(P, triangle_new(a, p0, p1, p2));
     }
@@ -185,7 +185,7 @@ Object *shape_parse_args(Parser *P, int kind, const Token *kw)
         Vec3 v[6];
         for (int i = 0; i < 6; i++) {
             if (i)
-                lang_expect(P, ',');
+                lang_comma(P);
             v[i] = expr_vector(P);
         }
         return checked(P, smooth_triangle_new(a, v[0], v[1], v[2], v[3], v[4], v[5]));

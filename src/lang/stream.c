@@ -263,6 +263,28 @@ static void do_include(Parser *P, const Token *d)
     lang_advance(P);
 }
 
+/* The end of a #declare/#local of v.  POV-Ray (measured with 3.7)
+ * requires the ';' after a float, vector or colour from language version
+ * 3.5 on (`#declare T = 0` alone is legal under #version 3.1, as RasMol
+ * writes it); elsewhere it is optional.  Since '<' is no comparison
+ * outside parentheses, `#declare A = 1 < 2;` ends up here too. */
+static void declare_end(Parser *P, const Value *v)
+{
+    if (lang_accept(P, ';'))
+        return;
+    bool numeric = v->kind == VAL_FLOAT || v->kind == VAL_VECTOR || v->kind == VAL_COLOUR;
+    if (numeric && P->scene->globals.version >= LANG_SEMICOLON_VERSION) {
+        char b[128];
+        int k = P->tok.kind;
+        bool op = k == '<' || k == '>' || k == '=' || k == TOK_LE || k == TOK_GE ||
+                  k == TOK_NE || k == '&' || k == '|' || k == '?';
+        lang_error(P, "';' expected after the #declare of a %s but found %s (required from "
+                   "#version 3.5 on)%s", sym_kind_name(v->kind),
+                   lang_describe(&P->tok, b, sizeof b),
+                   op ? "; comparisons, & | and ?: work only inside parentheses" : "");
+    }
+}
+
 /* #declare LVALUE = RVALUE [;]   |   #local LVALUE = RVALUE [;]
  * LVALUE = IDENT { '[' FLOAT ']' } */
 static void do_declare(Parser *P, bool global)
@@ -299,13 +321,13 @@ static void do_declare(Parser *P, bool global)
         Token at = P->tok;
         Value v = item_parse_rvalue(P);
         array_store(P, b->val.p.arr, slot, &v, &at);
-        lang_accept(P, ';');
+        declare_end(P, &v);
         return;
     }
     lang_expect(P, '=');
     Value v = item_parse_rvalue(P);
     sym_define(P, name, &v, global);
-    lang_accept(P, ';');
+    declare_end(P, &v);
 }
 
 /* Execute the directive in the lookahead; on return the lookahead is the
@@ -321,6 +343,8 @@ static void do_directive(Parser *P)
     P->hold = true;
     P->hold_brace = P->brace;
     P->hold_cur = P->ncur;
+    bool old_rel = P->rel;
+    P->rel = false; /* a directive's expressions start at top level */
     lang_enter(P);
     switch (d.sub) {
     case DIR_ELSE: case DIR_ELSEIF: case DIR_END: case DIR_CASE: case DIR_RANGE:
@@ -353,7 +377,7 @@ static void do_directive(Parser *P)
             flow_directive(P, &d);
             break;
         case DIR_DEBUG: case DIR_WARNING: case DIR_ERROR: case DIR_FOPEN: case DIR_FCLOSE:
-        case DIR_READ: case DIR_WRITE:
+        case DIR_READ: case DIR_WRITE: case DIR_RENDER: case DIR_STATISTICS:
             dirio_directive(P, &d);
             break;
         case DIR_DEFAULT: item_parse_default(P); break;
@@ -362,6 +386,7 @@ static void do_directive(Parser *P)
         }
     }
     lang_leave(P);
+    P->rel = old_rel;
     P->hold = old_hold;
     P->hold_brace = old_brace;
     P->hold_cur = old_cur;

@@ -9,14 +9,14 @@ static void parse_matrix(Parser *P, Transform *t)
     Token open = P->tok;
     lang_expect(P, '<');
     double v[12];
-    int save = P->no_gt;
-    P->no_gt = 1;
+    bool save = P->rel;
+    P->rel = false;
     for (int i = 0; i < 12; i++) {
         if (i)
-            lang_expect(P, ',');
+            lang_comma(P);
         v[i] = expr_float(P);
     }
-    P->no_gt = save;
+    P->rel = save;
     lang_expect_close(P, '>', "matrix", &open);
     if (!transform_from_pov_matrix(t, v))
         lang_error_at(P, &kw, PT_ERR_PARSE, "singular matrix");

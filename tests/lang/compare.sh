@@ -19,7 +19,10 @@ for f in "$srcdir"/tests/lang/*.pov; do
         echo "FAIL $name: no recorded POV-Ray output $want (run reference/make-lang-refs.sh)"
         fail=$((fail + 1)); continue
     fi
-    "$driver" --messages-stdout "$f" > "$tmp/got" 2>&1
+    # povtrace's warning at each #render/#statistics (POV-Ray's is left out
+    # of the records too).
+    "$driver" --messages-stdout "$f" 2>&1 |
+        grep -v 'warning: #render and #statistics streams are deprecated' > "$tmp/got"
     if cmp -s "$want" "$tmp/got"; then
         echo "ok   $name ($(wc -l < "$want") lines equal to povray's)"
     else

@@ -106,7 +106,8 @@ static void bad(const char *src, const char *msg)
 
 int main(void)
 {
-    /* precedence: unary > * / > + - > comparisons > & > | > ?: */
+    /* precedence: unary > * / > + - > comparisons > & > | > ?:, the last
+     * three only inside parentheses (POV-Ray 3.7, measured) */
     flt("1+2*3", 7);
     flt("(1+2)*3", 9);
     flt("-2*3", -6);
@@ -116,19 +117,34 @@ int main(void)
     flt("- -3", 3);
     flt("!0", 1);
     flt("!2", 0);
-    flt("1 | 0 & 0", 1);
-    flt("(1 | 0) & 0", 0);
-    flt("1 < 2", 1);
-    flt("2 <= 2", 1);
-    flt("3 = 3", 1);
-    flt("3 != 3", 0);
-    flt("1 + 1 > 1", 1);
-    flt("2 >= 3", 0);
-    flt("1 < 2 & 3 < 2", 0);
-    flt("0 ? 5 : 6", 6);
-    flt("1 ? 5 : 6", 5);
-    flt("1 ? 0 ? 7 : 8 : 9", 8);
+    flt("(1 | 0 & 0)", 1);
+    flt("((1 | 0) & 0)", 0);
+    flt("(1 < 2)", 1);
+    flt("(2 <= 2)", 1);
+    flt("(3 = 3)", 1);
+    flt("(3 != 3)", 0);
+    flt("(1 + 1 > 1)", 1);
+    flt("(2 >= 3)", 0);
+    flt("(1 < 2 & 3 < 2)", 0);
+    flt("(0 ? 5 : 6)", 6);
+    flt("(1 ? 5 : 6)", 5);
+    flt("(1 ? 0 ? 7 : 8 : 9)", 8);
     flt("1.5e2 + .5 + 2.", 152.5);
+    /* comparisons only inside parentheses; POV-Ray 3.7 printed these */
+    flt("sin(1 < 2)", sin(1.0));    /* a one-argument call is parenthesised */
+    flt("(0 ? 2 : 1 < 2)", 1);
+    flt("<(1 < 2), 2>.x", 1);
+    flt("-(1 < 2)", -1);
+    /* optional commas in vectors; a sign after a component is binary */
+    num("<0.95 0.95 0.95>", 3, 0.95, 0.95, 0.95, 0, 0);
+    num("<1 -1 0>", 2, 0, 0, 0, 0, 0);
+    num("<1, -1 0>", 3, 1, -1, 0, 0, 0);
+    num("<1 +1 0>", 2, 2, 0, 0, 0, 0);
+    num("<1 (2) 3>", 3, 1, 2, 3, 0, 0);
+    num("<1 -(2) 3>", 2, -1, 3, 0, 0, 0);
+    num("<1 2*3 4>", 3, 1, 6, 4, 0, 0);
+    num("<1, 2 3, 4>", 4, 1, 2, 3, 4, 0);
+    col("rgbf <1, 1, 1 0.5>", 1, 1, 1, 0.5, 0);
     /* constants */
     flt("pi", 3.14159265358979323846);
     flt("true + yes + on + false + no + off", 3);
@@ -205,7 +221,13 @@ int main(void)
     bad("mod(1,0)", "division by zero");
     bad("sqrt(-1)", "domain error");
     bad("Foo + 1", "undeclared identifier 'Foo'");
-    bad("<1,2,3> < 2", "float expected");
+    bad("(<1,2,3> < 2)", "float expected");
+    bad("(<1 < 2, 3>)", "float expected"); /* inside a vector '<' starts one */
+    bad("1 < 2", "trailing tokens");         /* top level: the expression is 1 */
+    bad("1 & 0", "trailing tokens");
+    bad("1 ? 2 : 3", "trailing tokens");
+    bad("max(1 < 2, 0)", "')' expected");   /* arguments: top-level rules */
+    bad("<1 x 3>", "float expected");
     bad("(1+2", "')' expected (to close '(' at line 1)");
     bad("<1,2", "'>' expected (to close '<' at line 1)");
     bad("<1>", "at least 2 components");
