@@ -23,8 +23,12 @@ typedef enum Key {
     K_OUT_TYPE, K_OUT_ALPHA, K_BITS, K_LIBPATH, K_DISPLAY, K_VERBOSE,
     K_PAUSE, K_QUALITY, K_CLOCK, K_FILE_GAMMA, K_DISPLAY_GAMMA,
     K_START_ROW, K_END_ROW, K_START_COL, K_END_COL, K_OUT_TO_FILE,
-    K_IGNORE_BOOL, K_IGNORE_VALUE
+    K_VERSION, K_IGNORE_BOOL, K_IGNORE_VALUE
 } Key;
+
+/* Language versions +MV / Version= accepts (POV-Ray's own range). */
+#define CLI_VERSION_MIN 1.0
+#define CLI_VERSION_MAX 3.71
 
 static const struct {
     const char *name;
@@ -58,7 +62,19 @@ static const struct {
     {"Start_Column", K_START_COL},
     {"End_Column", K_END_COL},
     {"Output_To_File", K_OUT_TO_FILE},
-    /* Accepted for compatibility, no effect in povtrace. */
+    {"Version", K_VERSION},
+    /* Accepted for compatibility, no effect in povtrace (doc/cli.md). */
+    {"Warning_Level", K_IGNORE_VALUE},
+    {"Render_Block_Size", K_IGNORE_VALUE},
+    {"Render_Block_Step", K_IGNORE_VALUE},
+    {"Render_Pattern", K_IGNORE_VALUE},
+    {"Max_Image_Buffer_Memory", K_IGNORE_VALUE},
+    {"Debug_File", K_IGNORE_VALUE},
+    {"Fatal_File", K_IGNORE_VALUE},
+    {"Render_File", K_IGNORE_VALUE},
+    {"Statistic_File", K_IGNORE_VALUE},
+    {"Warning_File", K_IGNORE_VALUE},
+    {"All_File", K_IGNORE_VALUE},
     {"Test_Abort", K_IGNORE_BOOL},
     {"Test_Abort_Count", K_IGNORE_VALUE},
     {"All_Console", K_IGNORE_BOOL},
@@ -91,7 +107,8 @@ static const struct {
     const char *prefix;
     Key key;
 } SWITCHES[] = {
-    {"WT", K_THREADS}, {"W", K_WIDTH},      {"H", K_HEIGHT},
+    {"WT", K_THREADS}, {"WL", K_IGNORE_VALUE}, {"W", K_WIDTH}, {"H", K_HEIGHT},
+    {"MV", K_VERSION},
     {"AM", K_AA_METHOD}, {"AG", K_AA_GAMMA}, {"A", K_AA},
     {"R", K_AA_DEPTH}, {"J", K_JITTER},     {"I", K_INPUT},
     {"O", K_OUTPUT},   {"F", K_OUT_TYPE},   {"UA", K_OUT_ALPHA},
@@ -277,10 +294,18 @@ static int apply(CliOptions *o, Key key, int sign, const char *value,
     switch (key) {
     case K_WIDTH:
     case K_HEIGHT:
+        /* POV-Ray truncates a fractional size: ASE's
+         * Height=239.99999999999997 renders 239 rows (measured). */
         NEED();
-        if (!parse_int(value, 1, CLI_MAX_SIDE, &i))
+        if (!parse_num(value, &d) || d < 1.0 || d >= CLI_MAX_SIDE + 1.0)
             BAD();
-        *(key == K_WIDTH ? &p->width : &p->height) = (int)i;
+        *(key == K_WIDTH ? &p->width : &p->height) = (int)d;
+        return 0;
+    case K_VERSION:
+        NEED();
+        if (!parse_num(value, &d) || d < CLI_VERSION_MIN || d > CLI_VERSION_MAX)
+            BAD();
+        p->language_version = d;
         return 0;
     case K_THREADS:
         NEED();

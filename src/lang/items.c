@@ -9,6 +9,9 @@
 
 /* A right vector shorter than this cannot be re-oriented by look_at. */
 #define CAMERA_MIN_LENGTH 1e-12 /* guards the normalisation in look_at */
+/* From this language version on the camera's items are collected and
+ * applied at its end; before it, each where it stands (measured). */
+#define CAMERA_DEFERRED_VERSION 3.5
 
 /* Largest area_light grid side accepted (POV-Ray has no limit; this keeps
  * n1 * n2 samples and the sample cache within int range). */
@@ -44,6 +47,24 @@ static void camera_look_at(Parser *P, Camera *c, Vec3 sky, Vec3 at, const Token 
     c->up = v3_scale(u, ul);
 }
 
+/* Apply to c: `angle` (> 0: the direction length that makes the image
+ * width span that many degrees, perspective only), then the transform
+ * *xf (when not NULL; it is reset to the identity once applied). */
+static void camera_finish(Camera *c, double angle, Transform *xf)
+{
+    if (angle > 0.0 && c->kind == CAM_PERSPECTIVE) {
+        double len = 0.5 * v3_len(c->right) / tan(angle * M_PI / 360.0);
+        c->direction = v3_scale(v3_norm(c->direction), len);
+    }
+    if (xf && !transform_is_identity(xf)) {
+        c->location = matrix_point(&xf->fwd, c->location);
+        c->direction = matrix_dir(&xf->fwd, c->direction);
+        c->up = matrix_dir(&xf->fwd, c->up);
+        c->right = matrix_dir(&xf->fwd, c->right);
+        transform_identity(xf);
+    }
+}
+
 /* CAMERA = camera '{' [ CAMERA_IDENT ] { CAMERA_ITEM } '}'
  * CAMERA_ITEM = perspective | orthographic | location V | look_at V
  *   | direction V | up V | right V | sky V | angle F | TRANSFORM_ITEM
@@ -51,7 +72,12 @@ static void camera_look_at(Parser *P, Camera *c, Vec3 sky, Vec3 at, const Token 
  * As POV-Ray 3.7 does (checked against its renders), the items are only
  * collected while parsing; at the closing brace `angle` sets the
  * direction length from the final right vector, then `look_at` re-orients
- * the vectors using the final sky, then the transforms are applied. */
+ * the vectors using the final sky, then the transforms are applied.
+ * Under language version 3.4 or lower (+MV3.1, RasMol) each item takes
+ * effect where it stands: `look_at` re-orients what was given before it,
+ * and an `up <0,-1,0>` after it stays a vertical flip (measured with
+ * POV-Ray 3.7 at +MV3.0 to 3.49 against 3.5 and 3.7, orthographic and
+ * perspective, all four sign combinations of up and right). */
 void item_parse_camera(Parser *P, Camera *cam)
 {
     lang_expect(P, TOK_CAMERA);
@@ -64,6 +90,7 @@ void item_parse_camera(Parser *P, Camera *cam)
     double angle = 0.0;
     Transform xf;
     transform_identity(&xf);
+    bool in_order = P->scene->globals.version < CAMERA_DEFERRED_VERSION;
     if (P->tok.kind == TOK_IDENT) {
         Binding *b = sym_lookup(&P->tok);
         if (!b)
@@ -81,6 +108,8 @@ void item_parse_camera(Parser *P, Camera *cam)
             break;
         if (xform_parse_item(P, &t)) {
             transform_compose(&xf, &t);
+            if (in_order)
+                camera_finish(&c, 0.0, &xf);
             continue;
         }
         lang_advance(P);
@@ -95,13 +124,19 @@ void item_parse_camera(Parser *P, Camera *cam)
         case TOK_LOOK_AT:
             look_tok = it;
             look_at = expr_vector(P);
-            has_look_at = true;
+            has_look_at = !in_order;
+            if (in_order)
+                camera_look_at(P, &c, sky, look_at, &look_tok);
             break;
         case TOK_ANGLE: {
             Token at = P->tok;
             angle = expr_float(P);
             if (angle <= 0.0 || angle >= 180.0)
                 lang_error_at(P, &at, PT_ERR_PARSE, "camera angle must be between 0 and 180");
+            if (in_order) {
+                camera_finish(&c, angle, NULL);
+                angle = 0.0;
+            }
             break;
         }
         default:
@@ -109,19 +144,12 @@ void item_parse_camera(Parser *P, Camera *cam)
             unexpected(P, "camera");
         }
     }
-    if (angle > 0.0 && c.kind == CAM_PERSPECTIVE) {
-        /* The direction length that makes the image width span `angle` degrees. */
-        double len = 0.5 * v3_len(c.right) / tan(angle * M_PI / 360.0);
-        c.direction = v3_scale(v3_norm(c.direction), len);
-    }
-    if (has_look_at)
+    if (has_look_at) {
+        camera_finish(&c, angle, NULL);
         camera_look_at(P, &c, sky, look_at, &look_tok);
-    if (!transform_is_identity(&xf)) {
-        c.location = matrix_point(&xf.fwd, c.location);
-        c.direction = matrix_dir(&xf.fwd, c.direction);
-        c.up = matrix_dir(&xf.fwd, c.up);
-        c.right = matrix_dir(&xf.fwd, c.right);
+        angle = 0.0;
     }
+    camera_finish(&c, angle, in_order ? NULL : &xf);
     lang_expect_close(P, '}', "camera", &open);
     *cam = c;
 }
@@ -468,7 +496,8 @@ void item_parse_default(Parser *P)
 }
 
 /* SCENE = { STATEMENT } EOF
- * STATEMENT = CAMERA | LIGHT | GLOBALS | BACKGROUND | OBJECT   (directives anywhere) */
+ * STATEMENT = CAMERA | LIGHT | GLOBALS | BACKGROUND | OBJECT | OBJECT_IDENT
+ *             (directives anywhere) */
 void item_parse_scene(Parser *P)
 {
     while (P->tok.kind != TOK_EOF) {
@@ -490,6 +519,15 @@ void item_parse_scene(Parser *P)
                 Binding *b = sym_lookup(&P->tok);
                 if (!b)
                     lang_error(P, "unknown keyword '%s'", P->tok.str);
+                if (b->val.kind == VAL_OBJECT) {
+                    /* A bare object identifier adds the object, as in
+                     * POV-Ray (Open Babel ends its files with `mol_0`). */
+                    Object *o = array_object_ref(P);
+                    apply_defaults(P, o);
+                    if (!scene_add_object(P->scene, o))
+                        lang_nomem(P);
+                    break;
+                }
                 lang_error(P, "a %s identifier cannot stand alone here ('%s')",
                            sym_kind_name(b->val.kind), P->tok.str);
             }

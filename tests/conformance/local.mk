@@ -15,6 +15,7 @@ CONFORMANCE_SCENES = \
 	scenes/brilliance.pov \
 	scenes/camera.pov \
 	scenes/camera_direction.pov \
+	scenes/camera_v31.pov \
 	scenes/checker.pov \
 	scenes/colors_inc.pov \
 	scenes/expressions.pov \
@@ -39,6 +40,7 @@ CONFORMANCE_SCENES = \
 	scenes/refraction.pov \
 	scenes/showcase.pov \
 	scenes/specular.pov \
+	scenes/syntax_commas.pov \
 	scenes/transforms.pov
 TESTS += $(CONFORMANCE_SCENES)
 EXTRA_DIST += $(CONFORMANCE_SCENES) tests/conformance/check-scene.sh \

@@ -231,6 +231,33 @@ static void test_ini_and_long(void)
           "INI error names file and line: '%s'", err);
     cli_options_free(&o);
 
+    /* Exporters' INI files (ASE, Jmol): a fractional size is truncated as
+     * POV-Ray 3.7 does (measured: Width=12.5 Height=9.999 gave 12x9,
+     * +W10.9 +H7.99 gave 10x7); Warning_Level is accepted; Version= and
+     * +MV set the language version. */
+    cli_options_init(&o);
+    CHECK(cli_parse_ini_text(&o,
+                             "Width=320\nHeight=239.99999999999997\nWarning_Level=5\n"
+                             "Output_to_File=True\nVersion=3.1\n",
+                             "ase.ini", err, sizeof err) == 0 &&
+              o.pt.width == 320 && o.pt.height == 239 && o.pt.language_version == 3.1,
+          "ASE/Jmol INI: %s (%dx%d, version %g)", err, o.pt.width, o.pt.height,
+          o.pt.language_version);
+    CHECK(cli_apply_switch(&o, "+W10.9", err, sizeof err) == 0 && o.pt.width == 10 &&
+              cli_apply_switch(&o, "+H7.99", err, sizeof err) == 0 && o.pt.height == 7,
+          "+W10.9 +H7.99: %dx%d", o.pt.width, o.pt.height);
+    CHECK(cli_apply_switch(&o, "+MV3.6", err, sizeof err) == 0 &&
+              o.pt.language_version == 3.6 &&
+              cli_apply_switch(&o, "+WL2", err, sizeof err) == 0,
+          "+MV3.6 +WL2: %s", err);
+    CHECK(cli_apply_switch(&o, "+H0.5", err, sizeof err) == 1 &&
+              strcmp(err, "bad value '0.5' for +H0.5") == 0,
+          "+H0.5 (0 rows): '%s'", err);
+    CHECK(cli_apply_switch(&o, "+MV9", err, sizeof err) == 1 &&
+              strcmp(err, "bad value '9' for +MV9") == 0,
+          "+MV9: '%s'", err);
+    cli_options_free(&o);
+
     /* Long options and command-line Key=Value; precedence by order. */
     CHECK(parse(&o, ARGS("--width", "64", "--height=32", "--antialias=0.2",
                          "--threads=4", "--library-path", "/inc",
