@@ -9,3 +9,4 @@ include $(srcdir)/tests/prims.mk
 include $(srcdir)/tests/csg.mk
 include $(srcdir)/tests/patch.mk
 include $(srcdir)/tests/scene.mk
+include $(srcdir)/tests/exporters.mk

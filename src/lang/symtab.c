@@ -1,6 +1,7 @@
 /* symtab.c — lang stage: identifier bindings.  Each interned name carries a
- * stack of bindings, innermost first; #declare writes the global binding,
- * #local the binding of the current scope (one scope per include file),
+ * stack of bindings, innermost first; #declare writes the innermost
+ * binding (a new name: the global one), #local the binding of the current
+ * scope (one scope per include file and macro call),
  * and leaving a file drops the bindings of its scope.  Bindings live in
  * the parse arena; those of closed scopes are reused (a free list), so a
  * million macro calls do not grow it. */
@@ -34,15 +35,20 @@ void sym_define_alias(Parser *P, Intern *name, Binding *target)
     name->binding->alias = target->alias ? target->alias : target;
 }
 
-/* Contract: a #declare replaces the global binding (creating it under any
- * locals); a #local replaces or creates the binding of the current scope.
- * Either, on a parameter passed by reference, assigns the caller's
- * variable. */
+/* Contract: a #declare of a name that exists assigns its most local
+ * binding (POV-Ray's rule: a macro's `#local S = ...; #declare S = ...`
+ * changes the local S), and creates a global binding otherwise; a #local
+ * replaces or creates the binding of the current scope.  Either, on a
+ * parameter passed by reference, assigns the caller's variable. */
 void sym_define(Parser *P, Intern *name, const Value *v, bool global)
 {
     Binding *top = name->binding;
-    if (top && top->alias && top->depth == P->scope) {
+    if (top && top->alias && (global || top->depth == P->scope)) {
         top->alias->val = *v;
+        return;
+    }
+    if (top && global) {
+        top->val = *v;
         return;
     }
     int depth = global ? 0 : P->scope;

@@ -42,6 +42,12 @@
 M(1, 2, 3)
 M(4 5 6)
 M(7, 8 -1, 9)
+// comparisons inside function bodies work without parentheses
+#declare Fn = function { (x < 0) + 2 * (x > 1) + 4 * (x = 0.5 & y >= 1 | z != 0) }
+#declare Gn = function(a, b) { select(a < b, 10, 20) + (a <= b) }
+#debug concat("Fn ", str(Fn(-1, 0, 0), 0, 0), " ", str(Fn(2, 0, 0), 0, 0), " ",
+              str(Fn(0.5, 1, 0), 0, 0), " ", str(Fn(0.7, 0, 1), 0, 0), "\n")
+#debug concat("Gn ", str(Gn(1, 2), 0, 0), " ", str(Gn(2, 1), 0, 0), "\n")
 // #version after declarations
 #version 3.6;
 #debug concat("version ", str(version, 0, 1), "\n")
