@@ -47,14 +47,22 @@ static void camera_look_at(Parser *P, Camera *c, Vec3 sky, Vec3 at, const Token 
     c->up = v3_scale(u, ul);
 }
 
-/* Apply to c: `angle` (> 0: the direction length that makes the image
- * width span that many degrees, perspective only), then the transform
+/* Apply to c: `angle` (> 0: perspective, the direction length that makes
+ * the image width span that many degrees; orthographic, as the manual
+ * says, the image area of that perspective camera at distance `dist`
+ * (the look_at point's): right and up scaled to the width
+ * 2 dist tan(angle/2), VTK's exporter relies on it), then the transform
  * *xf (when not NULL; it is reset to the identity once applied). */
-static void camera_finish(Camera *c, double angle, Transform *xf)
+static void camera_finish(Camera *c, double angle, double dist, Transform *xf)
 {
+    double rl = v3_len(c->right);
     if (angle > 0.0 && c->kind == CAM_PERSPECTIVE) {
-        double len = 0.5 * v3_len(c->right) / tan(angle * M_PI / 360.0);
+        double len = 0.5 * rl / tan(angle * M_PI / 360.0);
         c->direction = v3_scale(v3_norm(c->direction), len);
+    } else if (angle > 0.0 && c->kind == CAM_ORTHOGRAPHIC && rl > CAMERA_MIN_LENGTH) {
+        double k = 2.0 * dist * tan(angle * M_PI / 360.0) / rl;
+        c->right = v3_scale(c->right, k);
+        c->up = v3_scale(c->up, k);
     }
     if (xf && !transform_is_identity(xf)) {
         c->location = matrix_point(&xf->fwd, c->location);
@@ -109,7 +117,7 @@ void item_parse_camera(Parser *P, Camera *cam)
         if (xform_parse_item(P, &t)) {
             transform_compose(&xf, &t);
             if (in_order)
-                camera_finish(&c, 0.0, &xf);
+                camera_finish(&c, 0.0, 0.0, &xf);
             continue;
         }
         lang_advance(P);
@@ -134,7 +142,7 @@ void item_parse_camera(Parser *P, Camera *cam)
             if (angle <= 0.0 || angle >= 180.0)
                 lang_error_at(P, &at, PT_ERR_PARSE, "camera angle must be between 0 and 180");
             if (in_order) {
-                camera_finish(&c, angle, NULL);
+                camera_finish(&c, angle, v3_len(c.direction), NULL);
                 angle = 0.0;
             }
             break;
@@ -145,11 +153,11 @@ void item_parse_camera(Parser *P, Camera *cam)
         }
     }
     if (has_look_at) {
-        camera_finish(&c, angle, NULL);
+        camera_finish(&c, angle, v3_len(v3_sub(look_at, c.location)), NULL);
         camera_look_at(P, &c, sky, look_at, &look_tok);
         angle = 0.0;
     }
-    camera_finish(&c, angle, in_order ? NULL : &xf);
+    camera_finish(&c, angle, v3_len(c.direction), in_order ? NULL : &xf);
     lang_expect_close(P, '}', "camera", &open);
     *cam = c;
 }

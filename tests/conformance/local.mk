@@ -15,6 +15,7 @@ CONFORMANCE_SCENES = \
 	scenes/brilliance.pov \
 	scenes/camera.pov \
 	scenes/camera_direction.pov \
+	scenes/camera_ortho_angle.pov \
 	scenes/camera_v31.pov \
 	scenes/checker.pov \
 	scenes/colors_inc.pov \
