@@ -25,6 +25,20 @@
  * traversal", JCGT 2013) does with his 1 + 2 gamma factor. */
 #define BVH_SLAB_SLACK 1e-9
 
+/* The end of every slab test: does [t0, t1] (narrowed by the three slabs)
+ * hold a point, up to the slack?  An infinite t0 (or -infinite t1) comes
+ * from a box beside a ray that runs parallel to one of its slabs (a zero
+ * direction component: orthographic cameras, lights straight above) and is
+ * a miss; without this check the slack term became infinite and every such
+ * box was "met" (an orthographic view of a 108,000-atom crystal visited
+ * the whole tree for every ray: 45,000 box tests instead of ~100). */
+static inline bool slab_meet(double t0, double t1)
+{
+    if (!(t0 < INFINITY) || !(t1 > -INFINITY))
+        return false;
+    return t0 <= t1 + BVH_SLAB_SLACK * (fabs(t0) + fabs(t1));
+}
+
 /* Ray data the slab test needs, computed once per query.  inv = 1/d keeps
  * the sign of a zero component (1/-0 = -inf), so `neg` picks the near
  * plane as in Williams et al., "An efficient and robust ray-box
@@ -64,7 +78,7 @@ static inline bool slab_hit(const BvhNode *n, const RayPre *p, double t0, double
         if (tf < t1)
             t1 = tf;
     }
-    return t0 <= t1 + BVH_SLAB_SLACK * (fabs(t0) + fabs(t1));
+    return slab_meet(t0, t1);
 }
 
 /* Does the segment (t0, t1) meet box b (an object's own world box, in a
@@ -86,7 +100,7 @@ static inline bool own_box_hit(const Object *o, const BBox *b, const RayPre *p, 
         if (tf < t1)
             t1 = tf;
     }
-    return t0 <= t1 + BVH_SLAB_SLACK * (fabs(t0) + fabs(t1));
+    return slab_meet(t0, t1);
 }
 
 /* Nearest-hit state shared by the list and tree loops. */

@@ -90,7 +90,7 @@ static bool ray_meets_box(const BBox *b, const SlabRay *r, double tmin, double t
     slab_axis(r->o.x, r->inv.x, b->lo.x, b->hi.x, &t0, &t1);
     slab_axis(r->o.y, r->inv.y, b->lo.y, b->hi.y, &t0, &t1);
     slab_axis(r->o.z, r->inv.z, b->lo.z, b->hi.z, &t0, &t1);
-    return t0 <= t1;
+    return t0 <= t1 && t0 < INFINITY; /* t0 = inf: beside a parallel slab */
 }
 
 /* Margin of the quick inside test below, relative to |p| + 1: far larger
