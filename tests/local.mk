@@ -10,3 +10,4 @@ include $(srcdir)/tests/csg.mk
 include $(srcdir)/tests/patch.mk
 include $(srcdir)/tests/scene.mk
 include $(srcdir)/tests/exporters.mk
+include $(srcdir)/tests/atmos.mk

@@ -413,6 +413,9 @@ Value item_parse_rvalue(Parser *P)
     } else if (k == TOK_INTERIOR) {
         v.kind = VAL_INTERIOR;
         v.p.inr = tex_parse_interior(P);
+    } else if (k == TOK_COLOR_MAP || k == TOK_COLOUR_MAP || k == TOK_PIGMENT_MAP) {
+        v.kind = VAL_MAP;
+        v.p.map = pat_parse_map(P);
     } else if (k == TOK_CAMERA) {
         v.kind = VAL_CAMERA;
         v.p.cam = lang_alloc(P, sizeof *v.p.cam);
@@ -504,7 +507,7 @@ void item_parse_default(Parser *P)
 }
 
 /* SCENE = { STATEMENT } EOF
- * STATEMENT = CAMERA | LIGHT | GLOBALS | BACKGROUND | OBJECT | OBJECT_IDENT
+ * STATEMENT = CAMERA | LIGHT | GLOBALS | BACKGROUND | SKY_SPHERE | FOG | OBJECT | OBJECT_IDENT
  *             (directives anywhere) */
 void item_parse_scene(Parser *P)
 {
@@ -514,6 +517,8 @@ void item_parse_scene(Parser *P)
         case TOK_LIGHT_SOURCE: parse_light(P); break;
         case TOK_GLOBAL_SETTINGS: parse_global_settings(P); break;
         case TOK_BACKGROUND: parse_background(P); break;
+        case TOK_SKY_SPHERE: atmos_parse_sky_sphere(P); break;
+        case TOK_FOG: atmos_parse_fog(P); break;
         default:
             if (obj_starts(P)) { /* every object statement (objects.c) */
                 Object *o = obj_parse(P);

@@ -77,7 +77,18 @@
     K(RADIUS, "radius") K(TIGHTNESS, "tightness") K(ADAPTIVE, "adaptive") \
     K(JITTER, "jitter") K(CIRCULAR, "circular") K(ORIENT, "orient") \
     K(AREA_ILLUMINATION, "area_illumination") K(MEDIA_INTERACTION, "media_interaction") \
-    K(MEDIA_ATTENUATION, "media_attenuation") K(QUADRIC, "quadric")
+    K(MEDIA_ATTENUATION, "media_attenuation") K(QUADRIC, "quadric") \
+    /* patterns, colour maps, sky_sphere, fog (issue 7) */ \
+    K(BOZO, "bozo") K(COLOR_MAP, "color_map") K(COLOUR_MAP, "colour_map") \
+    K(DISTANCE, "distance") K(FOG, "fog") K(FOG_ALT, "fog_alt") \
+    K(FOG_OFFSET, "fog_offset") K(FOG_TYPE, "fog_type") K(FREQUENCY, "frequency") \
+    K(GRADIENT, "gradient") K(GRANITE, "granite") K(LAMBDA, "lambda") \
+    K(LEOPARD, "leopard") K(MARBLE, "marble") K(OCTAVES, "octaves") K(OMEGA, "omega") \
+    K(ONION, "onion") K(PHASE, "phase") K(PIGMENT_MAP, "pigment_map") \
+    K(RADIAL, "radial") K(RAMP_WAVE, "ramp_wave") K(SINE_WAVE, "sine_wave") \
+    K(SKY_SPHERE, "sky_sphere") K(SPIRAL1, "spiral1") K(SPOTTED, "spotted") \
+    K(TRIANGLE_WAVE, "triangle_wave") K(TURB_DEPTH, "turb_depth") \
+    K(TURBULENCE, "turbulence") K(WOOD, "wood")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -96,29 +107,27 @@
 #define PT_UNSUPPORTED(X) \
     X("agate") X("aperture") \
     X("average") X("blob") X("blur_samples") \
-    X("boxed") X("bozo") X("brick") X("bump_map") X("bumps") \
-    X("color_map") \
-    X("colour_map") X("confidence") X("crackle") \
+    X("boxed") X("brick") X("bump_map") X("bumps") \
+    X("confidence") X("crackle") \
     X("crand") X("cubic") X("cylindrical") \
     X("dents") \
     X("fisheye") \
-    X("focal_point") X("fog") X("gradient") X("granite") \
+    X("focal_point") \
     X("height_field") X("hexagon") X("image_map") X("interior_texture") \
     X("irid") X("isosurface") \
-    X("julia_fractal") X("lambda") X("lathe") X("lemon") X("leopard") \
-    X("looks_like") X("mandel") X("marble") X("material") X("material_map") \
+    X("julia_fractal") X("lathe") X("lemon") \
+    X("looks_like") X("mandel") X("material") X("material_map") \
     X("media") \
-    X("normal") X("normal_map") X("octaves") X("omega") \
-    X("omnimax") X("onion") X("ovus") X("panoramic") \
-    X("parametric") X("photons") X("pigment_map") X("planar") X("poly") \
+    X("normal") X("normal_map") \
+    X("omnimax") X("ovus") X("panoramic") \
+    X("parametric") X("photons") X("planar") X("poly") \
     X("prism") X("projected_through") X("quartic") \
-    X("quick_color") X("radial") X("radiosity") X("rainbow") \
-    X("ripples") X("sky_sphere") \
+    X("quick_color") X("radiosity") X("rainbow") \
+    X("ripples") \
     X("sor") X("sphere_sweep") X("spherical") \
-    X("spline") X("spotted") \
+    X("spline") \
     X("superellipsoid") X("text") X("texture_map") \
-    X("turbulence") \
     X("ultra_wide_angle") X("uv_mapping") X("variance") \
-    X("warp") X("waves") X("wood") X("wrinkles")
+    X("warp") X("waves") X("wrinkles")
 
 #endif /* PT_LANG_KEYWORDS_H */

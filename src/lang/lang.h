@@ -69,7 +69,8 @@ typedef struct SourceFile {
 typedef enum ValKind {
     VAL_NONE, VAL_FLOAT, VAL_VECTOR, VAL_COLOUR, VAL_STRING, VAL_OBJECT,
     VAL_PIGMENT, VAL_FINISH, VAL_TEXTURE, VAL_INTERIOR, VAL_TRANSFORM,
-    VAL_CAMERA, VAL_MACRO, VAL_ARRAY, VAL_FUNCTION
+    VAL_CAMERA, VAL_MACRO, VAL_ARRAY, VAL_FUNCTION,
+    VAL_MAP /* a color_map or pigment_map */
 } ValKind;
 
 struct Macro;
@@ -99,6 +100,7 @@ typedef struct Value {
         struct Macro *mac;
         struct Array *arr;
         struct PtFunc *fn;
+        const BlendMap *map;
     } p;
 } Value;
 
@@ -425,6 +427,29 @@ Interior *tex_parse_interior(Parser *P); /* at 'interior' */
 Pigment *tex_copy_pigment(Parser *P, const Pigment *p);
 /* A pigment transformed by t (a copy; p is not changed). */
 Pigment *tex_transform_pigment(Parser *P, const Pigment *p, const Transform *t);
+
+/* Parse the items of a pigment up to (not including) the closing token:
+ * what a pigment_map entry holds.  `block` names it in messages. */
+Pigment *tex_parse_pigment_body(Parser *P, const char *block);
+
+/* ---- pattern.c: patterns, colour and pigment maps ---------------------------- */
+
+/* If the lookahead is a pattern keyword, parse it with its arguments into
+ * p (kind PIG_PATTERN, POV-Ray's defaults) and return true. */
+bool pat_parse_kind(Parser *P, Pigment *p);
+/* If the lookahead is a pattern modifier (color_map, pigment_map,
+ * frequency, phase, a wave, turbulence, octaves, omega, lambda), parse it
+ * into p and return true. */
+bool pat_parse_modifier(Parser *P, Pigment *p);
+/* At color_map/colour_map/pigment_map: the map (scene arena). */
+const BlendMap *pat_parse_map(Parser *P);
+/* octaves/omega/lambda value (kw consumed, the value is next) into t. */
+void pat_parse_turb_item(Parser *P, const Token *kw, Turbulence *t);
+
+/* ---- atmos.c: sky_sphere and fog ------------------------------------------- */
+
+void atmos_parse_sky_sphere(Parser *P); /* at 'sky_sphere' */
+void atmos_parse_fog(Parser *P);        /* at 'fog' */
 
 /* ---- objects.c ---------------------------------------------------------------- */
 

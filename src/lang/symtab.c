@@ -19,6 +19,7 @@ const char *sym_kind_name(ValKind k)
     case VAL_FINISH: return "finish";
     case VAL_TEXTURE: return "texture";
     case VAL_INTERIOR: return "interior";
+    case VAL_MAP: return "map";
     case VAL_TRANSFORM: return "transform";
     case VAL_CAMERA: return "camera";
     case VAL_MACRO: return "macro";

@@ -68,15 +68,17 @@ static Pigment *list_entry(Parser *P)
     return solid_pigment(P, expr_colour(P));
 }
 
-/* PIGMENT = 'pigment' '{' [ PIGMENT_IDENT ] [ COLOUR | CHECKER ] { TRANSFORM_ITEM } '}'
- * CHECKER = 'checker' [ LIST_ENTRY [ ',' ] [ LIST_ENTRY ] ] */
-Pigment *tex_parse_pigment(Parser *P)
+/* The items of a pigment block up to its closing token, which is '}' in a
+ * pigment and ']' in a pigment_map entry (not consumed).
+ * PIGMENT_BODY = [ PIGMENT_IDENT ] [ COLOUR | CHECKER | PATTERN ] { PIGMENT_MODIFIER }
+ * CHECKER = 'checker' [ LIST_ENTRY [ ',' ] [ LIST_ENTRY ] ]
+ * PATTERN = 'gradient' VECTOR | 'marble' | 'wood' | 'onion' | 'radial' | 'leopard'
+ *         | 'spiral1' F | 'bozo' | 'spotted' | 'granite'
+ * PIGMENT_MODIFIER = TRANSFORM_ITEM | COLOUR_MAP | PIGMENT_MAP | 'frequency' F | 'phase' F
+ *         | 'ramp_wave' | 'triangle_wave' | 'sine_wave' | 'turbulence' VECTOR
+ *         | 'octaves' F | 'omega' F | 'lambda' F */
+Pigment *tex_parse_pigment_body(Parser *P, const char *block)
 {
-    Token kw = P->tok;
-    lang_expect(P, TOK_PIGMENT);
-    Token open = P->tok;
-    lang_expect(P, '{');
-    lang_enter(P);
     Pigment *p;
     const Value *id = ident_of_kind(P, VAL_PIGMENT);
     if (id) {
@@ -97,6 +99,8 @@ Pigment *tex_parse_pigment(Parser *P)
             if (P->tok.kind == TOK_PIGMENT || expr_starts(P))
                 p->sub[1] = list_entry(P);
         }
+    } else if (pat_parse_kind(P, p)) {
+        /* the pattern's defaults are set; modifiers follow */
     } else if (expr_starts(P)) {
         p->kind = PIG_SOLID;
         p->trans = NULL;
@@ -106,12 +110,24 @@ Pigment *tex_parse_pigment(Parser *P)
         Transform t;
         if (xform_parse_item(P, &t))
             p = tex_transform_pigment(P, p, &t);
-        else if (P->tok.kind == '}')
+        else if (pat_parse_modifier(P, p))
+            continue;
+        else if (P->tok.kind == '}' || P->tok.kind == ']')
             break;
         else
-            unexpected(P, "pigment");
+            unexpected(P, block);
     }
-    (void)kw;
+    return p;
+}
+
+/* PIGMENT = 'pigment' '{' PIGMENT_BODY '}' */
+Pigment *tex_parse_pigment(Parser *P)
+{
+    lang_expect(P, TOK_PIGMENT);
+    Token open = P->tok;
+    lang_expect(P, '{');
+    lang_enter(P);
+    Pigment *p = tex_parse_pigment_body(P, "pigment");
     lang_expect_close(P, '}', "pigment", &open);
     lang_leave(P);
     return p;

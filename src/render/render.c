@@ -292,6 +292,11 @@ static void camera_media(RenderCtx *c)
         if (o->interior && o->interior->ior != 1.0 && object_inside(o, s->camera.location))
             c->camera_media.in[c->camera_media.n++] = o->interior;
     }
+    c->fog_off = false;
+    for (int i = 0; s->n_fogs && i < s->n_objects && !c->fog_off; i++) {
+        const Object *o = s->objects[i];
+        c->fog_off = !(o->flags & OBJ_HOLLOW) && object_inside(o, s->camera.location);
+    }
 }
 
 static double now_seconds(void)

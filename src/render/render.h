@@ -50,10 +50,21 @@ typedef struct RenderCtx {
     int width, height;
     MediumStack camera_media; /* interiors containing the camera */
     Bvh bvh;                  /* over scene->objects, built by pt_render */
+    bool fog_off;             /* the camera is inside a non-hollow object: POV-Ray
+                                 then shows no fog (measured) */
 } RenderCtx;
 
 /* A sample: linear rgb and alpha. */
 typedef struct Sample { double r, g, b, a; } Sample;
+
+/* POV-Ray's grey intensity.  A transmitted ray is traced only if both the
+ * grey of the surface's (filter * pigment + transmit) and the ray's weight
+ * times its largest channel exceed adc_bailout; the child's weight is the
+ * latter.  Measured on a stack of rgbf <.5,.05,.05,.5> planes: the ray
+ * behind the first plane stops at adc .0918 = .297*.25 + .589*.025 +
+ * .114*.025, the next ones at .0625, .0156, .0039 (= .25^n); with
+ * <.05,.5,.05> the first at .1575. */
+static inline double render_grey(Rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
 
 /* Camera ray through normalised screen coordinates (sx, sy), each in
  * [-0.5, 0.5], sy upwards; world direction is unit length. */
@@ -82,6 +93,16 @@ double render_ray_tmin(Vec3 p, double tparent);
  * skip_flags; false if none. */
 bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                     unsigned skip_flags, Hit *out);
+
+/* atmos.c: what a ray that misses every object sees in direction d (unit):
+ * the sky_sphere layered over the background; premultiplied colour, and
+ * *trans the fraction of an (alpha) background still showing. */
+Rgb atmos_background(const Scene *s, Vec3 d, double *trans);
+
+/* atmos.c: the scene's fogs over a ray segment from r->o of length t
+ * (INFINITY for a ray that missed) applied to the colour col seen at its
+ * end (*trans as render_trace returns it, updated). */
+Rgb atmos_fog(const Scene *s, const Ray *r, double t, Rgb col, double *trans);
 
 /* Colour of the pigment of object o at world point p (filter, transmit). */
 Colour render_pigment_at(const Object *o, Vec3 p);

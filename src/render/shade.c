@@ -2,40 +2,10 @@
  * light direction and fading, shadow feelers through transparent objects,
  * and the metallic Fresnel weight. */
 #include "render/render.h"
+#include "render/pattern.h"
 
 #include <float.h>
 
-
-/* A pattern coordinate this close to an integer, relative to its size, is
- * taken to be on it: surfaces lying on a checker boundary (the plane y = -1)
- * then show one colour instead of rounding noise, the side POV-Ray shows. */
-#define CHECKER_SNAP_REL 1e-9
-
-static double checker_floor(double v)
-{
-    double r = nearbyint(v);
-    if (fabs(v - r) <= CHECKER_SNAP_REL * fmax(1.0, fabs(v)))
-        return r;
-    return floor(v);
-}
-
-/* Evaluate a pigment at pattern-space point p. */
-static Colour pigment_eval(const Pigment *pg, Vec3 p)
-{
-    for (;;) {
-        if (pg->trans)
-            p = matrix_point(&pg->trans->inv, p);
-        if (pg->kind != PIG_CHECKER)
-            return pg->colour;
-        /* Unit cubes alternate: sub[0] where floor(x)+floor(y)+floor(z) is even. */
-        double s = checker_floor(p.x) + checker_floor(p.y) + checker_floor(p.z);
-        int odd = fmod(fabs(s), 2.0) == 1.0;
-        const Pigment *next = pg->sub[odd];
-        if (!next)
-            return pigment_default.colour;
-        pg = next;
-    }
-}
 
 Colour render_texture_pigment(const Texture *tx, Vec3 p)
 {
@@ -44,7 +14,7 @@ Colour render_texture_pigment(const Texture *tx, Vec3 p)
         return pg->colour;
     if (tx->trans)
         p = matrix_point(&tx->trans->inv, p);
-    return pigment_eval(pg, p);
+    return pattern_pigment_eval(pg, p);
 }
 
 Colour render_pigment_at(const Object *o, Vec3 p)

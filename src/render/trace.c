@@ -24,14 +24,6 @@ bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, dou
     return bvh_nearest(&ctx->bvh, r, tmin, DBL_MAX, skip_flags, out, &cnt->bvh);
 }
 
-/* POV-Ray's grey intensity.  A transmitted ray is traced only if both the
- * grey of the surface's (filter * pigment + transmit) and the ray's weight
- * times its largest channel exceed adc_bailout; the child's weight is the
- * latter.  Measured on a stack of rgbf <.5,.05,.05,.5> planes: the ray
- * behind the first plane stops at adc .0918 = .297*.25 + .589*.025 +
- * .114*.025, the next ones at .0625, .0156, .0039 (= .25^n); with
- * <.05,.5,.05> the first at .1575. */
-static double grey(Rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
 
 static const Interior *object_interior(const Object *o)
 {
@@ -220,7 +212,7 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
     if (pc.f > 0.0 || pc.t > 0.0) {
         Rgb tf = rgb(pc.f * prgb.r + pc.t, pc.f * prgb.g + pc.t, pc.f * prgb.b + pc.t);
         double w = weight * rgb_max(tf);
-        if (grey(tf) > adc && w > adc) {
+        if (render_grey(tf) > adc && w > adc) {
             MediumStack next = *media;
             double n1 = media_ior(media);
             media_cross(&next, object_interior(o));
@@ -254,7 +246,7 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
             double tt;
             Rgb tc = render_trace(ctx, cnt, &tr, tnext, nlevel, w, &next, skip_flags, &tt);
             col = rgb_add(col, rgb_mul(tf, tc));
-            *trans = grey(tf) * tt;
+            *trans = render_grey(tf) * tt;
         }
     }
     return col;
@@ -283,10 +275,12 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double
     const Scene *s = ctx->scene;
     cnt->rays++;
     Hit h;
+    /* Fog lies over segments through the air only (not inside objects). */
+    bool fog = s->n_fogs > 0 && media->n == 0 && !ctx->fog_off;
     if (!render_nearest(ctx, cnt, r, tmin, skip_flags, &h)) {
         /* Premultiplied by alpha, as pt_render's buffer is (povtrace.h). */
-        *trans = s->background.t;
-        return rgb_scale(colour_rgb(s->background), 1.0 - s->background.t);
+        Rgb bg = atmos_background(s, r->d, trans);
+        return fog ? atmos_fog(s, r, INFINITY, bg, trans) : bg;
     }
     const Object *o = h.obj;
     Vec3 p = v3_madd(r->o, r->d, h.t);
@@ -309,8 +303,9 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double
                 pc.b += st[i].w * st[i].pc.b;
             }
         }
-        return trace_surface(ctx, cnt, r, o, p, n, cosv, tnext, st[0].tx, pc, level, weight,
-                             media, skip_flags, trans);
+        Rgb col = trace_surface(ctx, cnt, r, o, p, n, cosv, tnext, st[0].tx, pc, level, weight,
+                                media, skip_flags, trans);
+        return fog ? atmos_fog(s, r, h.t, col, trans) : col;
     }
     /* Textures that differ in more than colour: each is shaded on its own
      * and the results are weighted (measured on POV-Ray 3.7: per-vertex
@@ -325,5 +320,5 @@ Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double
         col = rgb_add(col, rgb_scale(ci, st[i].w));
         *trans += st[i].w * ti;
     }
-    return col;
+    return fog ? atmos_fog(s, r, h.t, col, trans) : col;
 }

@@ -66,14 +66,61 @@ BBox bbox_transform(const BBox *b, const Transform *t);
 
 typedef enum PigmentKind {
     PIG_SOLID,   /* colour */
-    PIG_CHECKER  /* sub[0], sub[1] alternate on the unit cube lattice */
+    PIG_CHECKER, /* sub[0], sub[1] alternate on the unit cube lattice */
+    PIG_PATTERN  /* a pattern value in [0,1] looked up in a colour or pigment map */
 } PigmentKind;
+
+/* The pattern functions of PIG_PATTERN (src/render/pattern.c gives each
+ * one's definition). */
+typedef enum PatternKind {
+    PAT_GRADIENT, PAT_MARBLE, PAT_WOOD, PAT_ONION, PAT_RADIAL, PAT_LEOPARD,
+    PAT_SPIRAL1, PAT_BOZO, PAT_GRANITE
+} PatternKind;
+
+/* How the pattern value is shaped before the map lookup. */
+typedef enum WaveKind { WAVE_RAMP, WAVE_TRIANGLE, WAVE_SINE } WaveKind;
+
+struct Pigment;
+
+/* One entry of a colour map or pigment map: from value `at` on, the map
+ * blends towards the next entry.  `pigment` NULL: a colour map entry. */
+typedef struct MapEntry {
+    double at;
+    Colour colour;
+    const struct Pigment *pigment;
+} MapEntry;
+
+/* A colour map or a pigment map: 1..BLEND_MAP_MAX entries, `at`
+ * non-decreasing.  Immutable once built; shared by pointer. */
+#define BLEND_MAP_MAX 256
+typedef struct BlendMap {
+    int n;
+    bool pigments; /* a pigment_map */
+    const MapEntry *e;
+} BlendMap;
+
+/* Turbulence of a pattern or a fog: the point is moved by `amount` times
+ * a sum of `octaves` noise vectors, the i-th at lambda^i times the
+ * frequency and omega^i times the weight of the first. */
+typedef struct Turbulence {
+    Vec3 amount; /* zero: none */
+    int octaves; /* default 6 */
+    double omega, lambda; /* defaults 0.5, 2 */
+} Turbulence;
 
 typedef struct Pigment {
     PigmentKind kind;
     Colour colour;            /* PIG_SOLID */
     struct Pigment *sub[2];   /* PIG_CHECKER: the two pigments */
     const Transform *trans;   /* world -> pattern via trans->inv; NULL = identity */
+    /* PIG_PATTERN: */
+    PatternKind pattern;
+    Vec3 axis;                /* PAT_GRADIENT: unit direction */
+    int arms;                 /* PAT_SPIRAL1 */
+    double frequency, phase;  /* value * frequency + phase, wrapped; defaults 1, 0 */
+    WaveKind wave;
+    const BlendMap *map;      /* NULL: the pattern's built-in map */
+    Turbulence turb;
 } Pigment;
 
 typedef struct Finish {
@@ -281,6 +328,29 @@ typedef struct Globals {
     double version;        /* #version in force at the end of parse (3.7 default) */
 } Globals;
 
+/* sky_sphere: rays that miss every object see these pigments, evaluated
+ * at the ray's direction (moved by trans->inv), layered like textures:
+ * layer[n-1] on top, lower ones showing through its filter/transmit. */
+typedef struct SkySphere {
+    const Pigment **layer;
+    int n;
+    const Transform *trans; /* NULL = identity */
+    Rgb emission;           /* multiplies the colour; default 1 1 1 */
+} SkySphere;
+
+/* fog: type 1 constant density; type 2 ground fog, density 1 up to height
+ * offset along `up` and 1/(1 + ((h - offset)/alt)^2) above (measured). */
+typedef struct Fog {
+    int type;
+    double distance;        /* the 1/e distance (0: the fog is off) */
+    Colour colour;          /* filter and transmit as the manual describes */
+    double offset, alt;
+    Vec3 up;                /* unit; default y */
+    Turbulence turb;
+    double turb_depth;      /* default 0.5 */
+    const Transform *trans; /* rotates `up` (NULL = identity) */
+} Fog;
+
 typedef struct Scene {
     Arena arena;
     Object **objects;
@@ -290,6 +360,9 @@ typedef struct Scene {
     Camera camera;
     Globals globals;
     Colour background;     /* default rgb 0 (POV-Ray 3.7: black, transmit 1 for alpha) */
+    const SkySphere *sky;  /* NULL: none */
+    const Fog *fogs;       /* n_fogs layers, applied in order */
+    int n_fogs;
 } Scene;
 
 Scene *scene_new(void);

@@ -21,6 +21,8 @@ CONFORMANCE_SCENES = \
 	scenes/colors_inc.pov \
 	scenes/expressions.pov \
 	scenes/filtered_shadows.pov \
+	scenes/fog.pov \
+	scenes/fog_ground.pov \
 	scenes/gamma_36.pov \
 	scenes/gamma_assumed22.pov \
 	scenes/gamma_default.pov \
@@ -33,6 +35,8 @@ CONFORMANCE_SCENES = \
 	scenes/max_trace_level.pov \
 	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
+	scenes/pattern_gradient.pov \
+	scenes/pattern_shapes.pov \
 	scenes/phong.pov \
 	scenes/quadric.pov \
 	scenes/reflection.pov \
@@ -40,6 +44,7 @@ CONFORMANCE_SCENES = \
 	scenes/scale_1e6.pov \
 	scenes/refraction.pov \
 	scenes/showcase.pov \
+	scenes/sky_sphere.pov \
 	scenes/specular.pov \
 	scenes/syntax_commas.pov \
 	scenes/transforms.pov

@@ -1,2 +1,3 @@
 #version 3.7;
+#include "colors.inc"
 #include "skies.inc"

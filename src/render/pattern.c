@@ -1,0 +1,164 @@
+/* pattern.c — render stage: evaluation of pigments: solid colours, the
+ * checker, and the patterns of PIG_PATTERN looked up in colour and pigment
+ * maps.  The pattern definitions are POV-Ray 3.7's as its manual states
+ * them, with details measured on POV-Ray renders (noted at each). */
+#include "render/pattern.h"
+
+#include <math.h>
+
+/* A pattern coordinate this close to an integer, relative to its size, is
+ * taken to be on it: surfaces lying on a checker boundary (the plane y = -1)
+ * then show one colour instead of rounding noise, the side POV-Ray shows. */
+#define CHECKER_SNAP_REL 1e-9
+
+/* Octaves of the 1/f noise sum of granite. */
+#define GRANITE_OCTAVES 6
+/* Base frequency of granite's noise (its grain is finer than bozo's). */
+#define GRANITE_FREQ 4.0
+
+static double checker_floor(double v)
+{
+    double r = nearbyint(v);
+    if (fabs(v - r) <= CHECKER_SNAP_REL * fmax(1.0, fabs(v)))
+        return r;
+    return floor(v);
+}
+
+static double wrap01(double v) { return v - floor(v); }
+
+double pattern_raw(const Pigment *pg, Vec3 p)
+{
+    switch (pg->pattern) {
+    case PAT_GRADIENT: {
+        /* Measured (frequency 2.5 phase .3 over x in [-4, 4]): values above
+         * 1 are wrapped into [0, 1) here, others are passed on unwrapped to
+         * the frequency/phase step; exactly 1 stays 1 (the top face of a box
+         * ending at the pattern's period shows the last map entry). */
+        double d = v3_dot(p, pg->axis);
+        return d > 1.0 ? fmod(d, 1.0) : d;
+    }
+    case PAT_MARBLE: return p.x; /* triangle wave by default */
+    case PAT_WOOD: return sqrt(p.x * p.x + p.y * p.y); /* cylinders about z */
+    case PAT_ONION: return fmod(v3_len(p), 1.0);
+    case PAT_RADIAL:
+        /* 0 at +x, .25 at -z, .5 at -x, .75 at +z (the manual; measured). */
+        return wrap01(atan2(-p.z, p.x) / (2.0 * M_PI));
+    case PAT_LEOPARD: {
+        double s = (sin(p.x) + sin(p.y) + sin(p.z)) / 3.0;
+        return s * s;
+    }
+    case PAT_SPIRAL1: {
+        /* Fitted to a POV-Ray render (3 arms, plane z = .3, max error
+         * 1e-4): distance from the z axis plus arms times the turn,
+         * measured from -y, plus z (the screw). */
+        double r = sqrt(p.x * p.x + p.y * p.y);
+        double turn = (atan2(p.y, p.x) + 0.5 * M_PI) / (2.0 * M_PI);
+        return r + pg->arms * turn + p.z;
+    }
+    case PAT_BOZO: return pattern_noise(p);
+    case PAT_GRANITE: {
+        double sum = 0.0, f = GRANITE_FREQ, w = 1.0;
+        for (int i = 0; i < GRANITE_OCTAVES; i++) {
+            sum += w * fabs(2.0 * pattern_noise(v3_scale(p, f)) - 1.0);
+            f *= 2.0;
+            w *= 0.5;
+        }
+        return fmin(1.0, sum);
+    }
+    }
+    return 0.0;
+}
+
+double pattern_wave(WaveKind w, double v)
+{
+    switch (w) {
+    case WAVE_TRIANGLE: return v < 0.5 ? 2.0 * v : 2.0 * (1.0 - v);
+    case WAVE_SINE: return 0.5 * (sin(2.0 * M_PI * v) + 1.0);
+    case WAVE_RAMP: break;
+    }
+    return v;
+}
+
+double pattern_value(const Pigment *pg, Vec3 p)
+{
+    const Turbulence *t = &pg->turb;
+    if (t->amount.x != 0.0 || t->amount.y != 0.0 || t->amount.z != 0.0)
+        p = v3_add(p, pattern_turbulence(t, p));
+    double v = pattern_raw(pg, p);
+    if (pg->frequency != 1.0 || pg->phase != 0.0)
+        v = wrap01(v * pg->frequency + pg->phase); /* the manual: fmod(v * f + p, 1) */
+    else if (v < 0.0 || v > 1.0)
+        v = wrap01(v);
+    return pattern_wave(pg->wave, v);
+}
+
+static Colour colour_lerp(Colour a, Colour b, double f)
+{
+    return colour(a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f,
+                  a.f + (b.f - a.f) * f, a.t + (b.t - a.t) * f);
+}
+
+static Colour entry_colour(const MapEntry *e, Vec3 p)
+{
+    return e->pigment ? pattern_pigment_eval(e->pigment, p) : e->colour;
+}
+
+/* Below the first entry: the first; from entry i-1 up to (not including)
+ * entry i: the blend of the two; at or above the last: the last.  Equal
+ * values make a step: the later entry wins at the value itself. */
+Colour pattern_map_colour(const BlendMap *m, double v, Vec3 p)
+{
+    const MapEntry *e = m->e;
+    if (m->n == 1 || v < e[0].at)
+        return entry_colour(&e[0], p);
+    for (int i = 1; i < m->n; i++) {
+        if (v < e[i].at) {
+            double f = (v - e[i - 1].at) / (e[i].at - e[i - 1].at);
+            Colour a = entry_colour(&e[i - 1], p);
+            if (f <= 0.0)
+                return a;
+            return colour_lerp(a, entry_colour(&e[i], p), f);
+        }
+    }
+    return entry_colour(&e[m->n - 1], p);
+}
+
+/* Measured: gradient x with no map gives grey = the value. */
+static const MapEntry grey_ramp[] = {
+    {0.0, {0, 0, 0, 0, 0}, NULL},
+    {1.0, {1, 1, 1, 0, 0}, NULL},
+};
+static const BlendMap grey_map = {2, false, grey_ramp};
+
+const BlendMap *pattern_default_map(PatternKind k)
+{
+    (void)k;
+    return &grey_map;
+}
+
+Colour pattern_pigment_eval(const Pigment *pg, Vec3 p)
+{
+    for (;;) {
+        if (pg->trans)
+            p = matrix_point(&pg->trans->inv, p);
+        if (pg->kind == PIG_PATTERN) {
+            const BlendMap *m = pg->map ? pg->map : pattern_default_map(pg->pattern);
+            return pattern_map_colour(m, pattern_value(pg, p), p);
+        }
+        if (pg->kind != PIG_CHECKER)
+            return pg->colour;
+        /* Unit cubes alternate: sub[0] where floor(x)+floor(y)+floor(z) is
+         * even; turbulence (POV-Ray accepts it on a checker) moves the point
+         * first, the sub-pigments see the unmoved one. */
+        Vec3 q = p;
+        const Turbulence *t = &pg->turb;
+        if (t->amount.x != 0.0 || t->amount.y != 0.0 || t->amount.z != 0.0)
+            q = v3_add(p, pattern_turbulence(t, p));
+        double s = checker_floor(q.x) + checker_floor(q.y) + checker_floor(q.z);
+        int odd = fmod(fabs(s), 2.0) == 1.0;
+        const Pigment *next = pg->sub[odd];
+        if (!next)
+            return pigment_default.colour;
+        pg = next;
+    }
+}

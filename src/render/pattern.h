@@ -1,0 +1,39 @@
+/* pattern.h — render stage: pigment evaluation (solid, checker, patterns
+ * through colour and pigment maps), the pattern functions, and the noise
+ * and turbulence they use.  Pure functions of the scene model; safe to call
+ * from any number of threads. */
+#ifndef PT_RENDER_PATTERN_H
+#define PT_RENDER_PATTERN_H
+
+#include "scene/scene.h"
+
+/* Colour of pigment pg at point p, p given in the space the pigment was
+ * declared in (pg->trans is applied here). */
+Colour pattern_pigment_eval(const Pigment *pg, Vec3 p);
+
+/* Value in [0, 1] of pattern pigment pg (kind PIG_PATTERN) at pattern-space
+ * point p (pg->trans already applied): turbulence, the pattern function,
+ * frequency and phase, then the wave shape. */
+double pattern_value(const Pigment *pg, Vec3 p);
+
+/* The bare pattern function (no turbulence, frequency, phase or wave).  May
+ * lie outside [0, 1] (gradient for negative coordinates, marble, wood). */
+double pattern_raw(const Pigment *pg, Vec3 p);
+
+/* The wave shape w applied to a value already wrapped into [0, 1]. */
+double pattern_wave(WaveKind w, double v);
+
+/* Colour of map m at value v; pigment-map entries are evaluated at p. */
+Colour pattern_map_colour(const BlendMap *m, double v, Vec3 p);
+
+/* The map a pattern uses when it was given none. */
+const BlendMap *pattern_default_map(PatternKind k);
+
+/* noise.c: solid noise in [0, 1], 0.5 on the integer lattice. */
+double pattern_noise(Vec3 p);
+/* Vector noise, each component in about [-1, 1], zero on the lattice. */
+Vec3 pattern_noise_vector(Vec3 p);
+/* Displacement of point p by turbulence t (zero when t->amount is zero). */
+Vec3 pattern_turbulence(const Turbulence *t, Vec3 p);
+
+#endif /* PT_RENDER_PATTERN_H */
