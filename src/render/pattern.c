@@ -123,17 +123,49 @@ Colour pattern_map_colour(const BlendMap *m, double v, Vec3 p)
     return entry_colour(&e[m->n - 1], p);
 }
 
-/* Measured: gradient x with no map gives grey = the value. */
+/* The built-in maps, measured on POV-Ray renders of each pattern with
+ * ramp_wave and no map (value against colour over [0, 1], 16-bit linear):
+ * gradient (and the patterns the manual gives no map for) grey = value. */
 static const MapEntry grey_ramp[] = {
     {0.0, {0, 0, 0, 0, 0}, NULL},
     {1.0, {1, 1, 1, 0, 0}, NULL},
 };
 static const BlendMap grey_map = {2, false, grey_ramp};
 
+/* marble: <.9,.8,.8> falling to <.9,.08,.08> at .9, then black. */
+static const MapEntry marble_entries[] = {
+    {0.0, {0.9, 0.8, 0.8, 0, 0}, NULL},
+    {0.9, {0.9, 0.08, 0.08, 0, 0}, NULL},
+    {0.9, {0, 0, 0, 0, 0}, NULL},
+    {1.0, {0, 0, 0, 0, 0}, NULL},
+};
+static const BlendMap marble_map = {4, false, marble_entries};
+
+/* wood: light brown <.666,.312,.2> below .6, dark <.4,.1333,.066> from .6. */
+static const MapEntry wood_entries[] = {
+    {0.6, {0.666, 0.312, 0.2, 0, 0}, NULL},
+    {0.6, {0.4, 0.1333, 0.066, 0, 0}, NULL},
+};
+static const BlendMap wood_map = {2, false, wood_entries};
+
+/* radial: cyan at 0 and 1, yellow at .333, magenta at .666 (not 1/3, 2/3:
+ * the colours at v = .3333 and .6667 are already past them), linear. */
+static const MapEntry radial_entries[] = {
+    {0.0, {0, 1, 1, 0, 0}, NULL},
+    {0.333, {1, 1, 0, 0, 0}, NULL},
+    {0.666, {1, 0, 1, 0, 0}, NULL},
+    {1.0, {0, 1, 1, 0, 0}, NULL},
+};
+static const BlendMap radial_map = {4, false, radial_entries};
+
 const BlendMap *pattern_default_map(PatternKind k)
 {
-    (void)k;
-    return &grey_map;
+    switch (k) {
+    case PAT_MARBLE: return &marble_map;
+    case PAT_WOOD: return &wood_map;
+    case PAT_RADIAL: return &radial_map;
+    default: return &grey_map;
+    }
 }
 
 Colour pattern_pigment_eval(const Pigment *pg, Vec3 p)

@@ -35,7 +35,9 @@ CONFORMANCE_SCENES = \
 	scenes/max_trace_level.pov \
 	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
+	scenes/pattern_default_maps.pov \
 	scenes/pattern_gradient.pov \
+	scenes/pattern_noise.pov \
 	scenes/pattern_shapes.pov \
 	scenes/phong.pov \
 	scenes/quadric.pov \
