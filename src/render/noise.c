@@ -87,10 +87,43 @@ static double noise_signed(Vec3 p, int salt)
                           grad(perm[BB + 1], x - 1, y - 1, z - 1))));
 }
 
+/* The value distribution is matched to POV-Ray's bozo (its default
+ * noise_generator 2): the 1/32 quantiles of 90,000 values of bozo with a
+ * grey map (a 300x300 render over 60x60 units of the plane z = .37), and
+ * the same quantiles of 0.5 + 0.5 n of this noise, rendered the same way;
+ * values are mapped piecewise linearly from the second list to the first
+ * (0 and 1 map to themselves).  Without it the clouds of Open Babel's sky
+ * covered visibly more of it than POV-Ray's: this noise's inter-quartile
+ * range was .40-.60, POV-Ray's is .43-.59. */
+#define NOISE_QUANTILES 35
+static const double raw_q[NOISE_QUANTILES] = {
+    0.0, 0.0410, 0.2382, 0.2808, 0.3090, 0.3315, 0.3512, 0.3692, 0.3866, 0.4013, 0.4134, 0.4268,
+    0.4386, 0.4528, 0.4669, 0.4773, 0.4899, 0.5000, 0.5099, 0.5234, 0.5350, 0.5493, 0.5635, 0.5743,
+    0.5892, 0.6004, 0.6144, 0.6304, 0.6476, 0.6666, 0.6885, 0.7131, 0.7518, 0.9419, 1.0};
+static const double pov_q[NOISE_QUANTILES] = {
+    0.0, 0.1162, 0.2900, 0.3268, 0.3513, 0.3706, 0.3868, 0.4012, 0.4146, 0.4264, 0.4379, 0.4487,
+    0.4589, 0.4692, 0.4789, 0.4885, 0.4981, 0.5079, 0.5172, 0.5265, 0.5362, 0.5458, 0.5557, 0.5660,
+    0.5763, 0.5875, 0.5994, 0.6118, 0.6260, 0.6421, 0.6617, 0.6865, 0.7231, 0.9550, 1.0};
+
+static double match_povray(double v)
+{
+    int lo = 0, hi = NOISE_QUANTILES - 1;
+    while (hi - lo > 1) { /* raw_q[lo] <= v < raw_q[hi] */
+        int mid = (lo + hi) / 2;
+        if (v < raw_q[mid])
+            hi = mid;
+        else
+            lo = mid;
+    }
+    double f = (v - raw_q[lo]) / (raw_q[hi] - raw_q[lo]);
+    return pov_q[lo] + f * (pov_q[hi] - pov_q[lo]);
+}
+
 double pattern_noise(Vec3 p)
 {
     double n = 0.5 + NOISE_SCALE * noise_signed(p, 0);
-    return n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
+    n = n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
+    return match_povray(n);
 }
 
 Vec3 pattern_noise_vector(Vec3 p)

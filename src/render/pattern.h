@@ -29,7 +29,7 @@ Colour pattern_map_colour(const BlendMap *m, double v, Vec3 p);
 /* The map a pattern uses when it was given none. */
 const BlendMap *pattern_default_map(PatternKind k);
 
-/* noise.c: solid noise in [0, 1], 0.5 on the integer lattice. */
+/* noise.c: solid noise in [0, 1] with POV-Ray bozo's distribution of values. */
 double pattern_noise(Vec3 p);
 /* Vector noise, each component in about [-1, 1], zero on the lattice. */
 Vec3 pattern_noise_vector(Vec3 p);

@@ -142,8 +142,11 @@ static void test_noise(void)
         hi = fmax(hi, n);
     }
     check(lo >= 0.0 && hi <= 1.0, "noise stays in [0, 1]");
-    check(lo < 0.25 && hi > 0.75, "noise spreads over most of [0, 1]");
-    checkf(pattern_noise(v3(3, -7, 11)), 0.5, "noise is 0.5 on the lattice");
+    check(lo < 0.3 && hi > 0.7, "noise spreads over most of [0, 1]");
+    /* The signed noise is 0 on the lattice, which the distribution match
+     * maps to POV-Ray's median bozo value (noise.c's table). */
+    checkf(pattern_noise(v3(3, -7, 11)), 0.5079, "noise on the lattice: POV-Ray's median");
+    checkf(pattern_noise(v3(-40, 2, 0)), 0.5079, "the same on every lattice point");
     double n0 = pattern_noise(v3(0.3, 0.4, 0.5)), n1 = pattern_noise(v3(0.3 + 1e-6, 0.4, 0.5));
     check(fabs(n0 - n1) < 1e-4, "noise is continuous");
     check(pattern_noise(v3(0.3, 0.4, 0.5)) == n0, "noise is deterministic");
