@@ -4,8 +4,8 @@
 # Every conformance scene (scenes/*.pov at 320x240, the base switches of
 # reference/SWITCHES without -GA plus the scene's .switches), the showcase
 # at 640x480 +A0.3, the 100k- and 1M-sphere loops (bench/scenes/
-# parse_spheres*.pov, shared with the parse benchmark) and a deep glass
-# scene (bench/scenes/glass_deep.pov) are rendered by povtrace and povray
+# parse_spheres*.pov, shared with the parse benchmark), a deep glass
+# scene (bench/scenes/glass_deep.pov) and ASE's 108,000-atom crystal are rendered by povtrace and povray
 # alternately, RUNS times each (5; 3 for the sphere loops).  Both use every
 # core (2 threads here).  Two clocks:
 #   compute: each program's own phase report — POV-Ray's Parse + Bounding
@@ -117,6 +117,19 @@ bench showcase_640 "$src/scenes/showcase.pov" 5 +W640 +H480 -D -J +FN8 +Q9 -UA +
 bench glass_deep "$src/bench/scenes/glass_deep.pov" 5 $base
 bench spheres_100k "$src/bench/scenes/parse_spheres.pov" 3 $base
 bench spheres_1m "$src/bench/scenes/parse_spheres_1m.pov" 3 $base
+# The 108,000-atom Cu crystal ASE writes (issue 7): generated here by the
+# committed exporter script (needs python3-ase), run with its own .ini's
+# settings as switches (320x276 +A0.1; -J and the ASE area light's own
+# jitter left as ASE has it, so the two pictures differ by the jitter).
+ase_dir="$b/bench/ase_large"
+if [ ! -s "$ase_dir/large.pov" ] && [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import ase' 2>/dev/null; then
+    mkdir -p "$ase_dir" && sh "$src/scenes/exporters/ase/generate.sh" large "$ase_dir" >/dev/null
+fi
+if [ -s "$ase_dir/large.pov" ]; then
+    bench ase_108k "$ase_dir/large.pov" 3 +W320 +H276 +A0.1 -J -D +FN8
+else
+    echo "ase_108k: skipped (python3-ase not installed: apt-get install python3-ase)"
+fi
 echo "compute = parse + bounding/prepare + trace as each program reports it; wall and rss: whole process."
 # Memory per sphere in the 1M-sphere loop: peak RSS / 10^6.
 awk '$1 == "spheres_1m" { printf "spheres_1m peak RSS per sphere: POV-Ray %.0f bytes, povtrace %.0f bytes\n",
