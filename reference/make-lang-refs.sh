@@ -29,7 +29,12 @@ drop_render_warnings() {
     END { if (inblk) print buf }'
 }
 pov_messages() {
-    (cd "$tmp" && "$povray" -D +W320 +H240 "+I$1" +O/dev/null 2>&1) | drop_render_warnings |
+    # Retried when POV-Ray gives up at start on a loaded machine.
+    for try in 1 2 3; do
+        (cd "$tmp" && "$povray" -D +W320 +H240 "+I$1" +O/dev/null >"$tmp/log" 2>&1)
+        grep -q 'Timed out waiting for worker thread startup' "$tmp/log" || break
+    done
+    cat "$tmp/log" | drop_render_warnings |
         sed -n '/^==== \[Parsing\.\.\.\]/,/Parse Warning\|^Parser Statistics\|Parse Error\|^---------/p' |
         sed '1d;$d'
 }

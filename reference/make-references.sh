@@ -30,6 +30,22 @@ fi
 work=$(mktemp -d /tmp/povtrace-ref.XXXXXX) || exit 1
 trap 'rm -rf "$work"' EXIT
 status=0
+# render_pov NAME SWITCHES...: POV-Ray renders $work/NAME.pov.  On a loaded
+# machine POV-Ray 3.7 sometimes gives up before rendering ("Timed out
+# waiting for worker thread startup"): that start failure is retried, up
+# to twice; any other failure is reported.
+render_pov() {
+    n=$1
+    shift
+    for try in 1 2 3; do
+        # shellcheck disable=SC2086  # word splitting of the switch lists is wanted
+        (cd "$work" && "$povray" $base "$@" +L/usr/share/povray-3.7/include \
+            "+I$n.pov" "+O$n.png" >"$n.log" 2>&1) && return 0
+        grep -q 'Timed out waiting for worker thread startup' "$work/$n.log" || return 1
+        echo "retry $n  (POV-Ray: timed out waiting for worker thread startup, try $try)"
+    done
+    return 1
+}
 for scene in "$@"; do
     name=$(basename "$scene" .pov)
     if [ -f "$(dirname "$scene")/$name.reference" ]; then
@@ -40,9 +56,7 @@ for scene in "$@"; do
     sw="$(dirname "$scene")/$name.switches"
     [ -f "$sw" ] && extra=$(grep -v '^#' "$sw" | tr '\n' ' ')
     cp "$scene" "$work/$name.pov" || { status=1; continue; }
-    # shellcheck disable=SC2086  # word splitting of the switch lists is wanted
-    if (cd "$work" && "$povray" $base $extra +L/usr/share/povray-3.7/include \
-            "+I$name.pov" "+O$name.png" >"$name.log" 2>&1); then
+    if render_pov "$name" $extra; then
         # POV-Ray stamps the render time into the PNG: keep the committed
         # file unless its pixels changed.
         if [ -f "$here/$name.png" ] &&

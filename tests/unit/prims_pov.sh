@@ -18,8 +18,16 @@ global_settings { assumed_gamma 1.0 }
 camera { orthographic location <0,0,-10> direction z right 4*x up 4*y }
 object { $obj pigment { rgb 1 } finish { ambient 1 diffuse 0 } }
 POV
-    if ! povray -D -GA -A +W200 +H200 +I"$dir/s$k.pov" +O"$dir/s$k.ppm" +FP File_Gamma=1.0 \
-        >"$dir/log$k" 2>&1; then
+    # POV-Ray 3.7 sometimes gives up at start on a loaded machine ("Timed
+    # out waiting for worker thread startup"): retried, up to twice.
+    try=0
+    while ! povray -D -GA -A +W200 +H200 +I"$dir/s$k.pov" +O"$dir/s$k.ppm" +FP File_Gamma=1.0 \
+        >"$dir/log$k" 2>&1 && grep -q 'Timed out waiting for worker thread startup' "$dir/log$k" &&
+        [ $try -lt 2 ]; do
+        try=$((try + 1))
+        echo "retry: POV-Ray timed out waiting for worker thread startup"
+    done
+    if [ ! -s "$dir/s$k.ppm" ] || grep -q 'Timed out waiting for worker thread startup' "$dir/log$k"; then
         echo "povray failed on: $obj"; cat "$dir/log$k"; status=1
     else
         "$T" --pov $k "$dir/s$k.ppm" || status=1
