@@ -8,6 +8,7 @@ TEST_EXTENSIONS += .switches
 SWITCHES_LOG_COMPILER = $(TEST_TIMEOUT) env POVTRACE=$(abs_top_builddir)/povtrace$(EXEEXT) \
 	$(SHELL) $(srcdir)/tests/exporters/check-exporter.sh
 EXPORTER_SCENES = \
+	reference/exporters/ase_benzene.switches \
 	reference/exporters/jmol_caffeine.switches \
 	reference/exporters/jmol_pept.switches \
 	reference/exporters/openbabel_caffeine.switches \
