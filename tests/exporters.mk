@@ -16,6 +16,7 @@ EXPORTER_SCENES = \
 	reference/exporters/pymol_pept_sticks.switches \
 	reference/exporters/pymol_pept_surface.switches \
 	reference/exporters/rasmol_pept_bs.switches \
+	reference/exporters/vtk_actors.switches \
 	reference/exporters/vtk_iso.switches
 TESTS += $(EXPORTER_SCENES)
 EXTRA_DIST += tests/exporters/check-exporter.sh scenes/exporters

@@ -2,6 +2,7 @@
  * runs the grammar under the one error handler (setjmp), and on every
  * path frees the token arrays, intern table and parse arena; on error it
  * also frees the half-built scene. */
+#include <math.h>
 #include <string.h>
 #include <time.h>
 
@@ -69,6 +70,10 @@ static int parse(const char *name, const char *text, size_t len, const PtOptions
     item_parse_scene(P);
     for (int i = 0; i < s->n_objects; i++)
         object_prepare(s->objects[i]);
+    double rules_version = s->globals.version;
+    if (!P->version_set && !(opt && opt->language_version > 0))
+        rules_version = LANG_UNVERSIONED_VERSION;
+    s->globals.legacy_opacity = lround(rules_version * 100.0) < LANG_OPACITY_VERSION_X100;
     if (s->globals.assumed_gamma > 0)
         ps->working_gamma = s->globals.assumed_gamma;
     else if (P->version_set && s->globals.version >= 3.7)

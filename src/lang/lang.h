@@ -168,6 +168,16 @@ enum {
  * needs its ';' (POV-Ray 3.7's rule; 3.1 and older did not). */
 #define LANG_SEMICOLON_VERSION 3.5
 
+/* The version POV-Ray 3.7 applies its compatibility rules for when a scene
+ * has no #version and no +MV (its parse warning; measured on the opacity
+ * rule below: a file without #version renders as '#version 3.62'). */
+#define LANG_UNVERSIONED_VERSION 3.62
+
+/* From this version, times 100 and rounded as POV-Ray compares versions,
+ * ambient + diffuse keep 1 - filter - transmit; below it 1 - filter *
+ * max(r, g, b) - transmit (measured: #version 3.694 is old, 3.695 new). */
+#define LANG_OPACITY_VERSION_X100 370
+
 typedef struct Cursor {
     const Token *toks;   /* P->files[file]->toks (fixed once a file is lexed) */
     int file, pos;

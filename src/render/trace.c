@@ -8,6 +8,11 @@
  *   colour = (1 - filter - transmit) * (ambient + diffuse)
  *          + highlights + reflection * traced(reflected ray)
  *          + (filter * pigment + transmit) * traced(transmitted ray)
+ * Below version 3.70 (a scene without #version included) the first factor
+ * is 1 - filter * max(pigment r, g, b) - transmit instead: rgbf <.3,.6,.2,.5>
+ * with diffuse 1 lit head-on gives .21 .42 .14 (3.62) against .15 .30 .10
+ * (3.7); rgbft <.3,.6,.2,.6,.6> .012 .024 .008.  Highlights are unscaled in
+ * both.
  * A secondary ray is spawned only while level < max_trace_level and its
  * weight exceeds adc_bailout; reflected and refracted rays go one level
  * deeper, a ray passing straight through (no change of ior) keeps its level.
@@ -179,7 +184,8 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
     *trans = 0.0;
     const Finish *fn = tx->finish ? tx->finish : &finish_default;
     Rgb prgb = colour_rgb(pc);
-    double opacity = 1.0 - pc.f - pc.t;
+    double opacity = s->globals.legacy_opacity ? 1.0 - pc.f * rgb_max(prgb) - pc.t
+                                               : 1.0 - pc.f - pc.t;
 
     Rgb diff, high;
     shade_local(ctx, cnt, fn, pc, p, n, r->d, tnext, &diff, &high);

@@ -326,6 +326,12 @@ typedef struct Globals {
     double adc_bailout;    /* default 1/255 */
     Rgb ambient_light;     /* default 1 1 1 */
     double version;        /* #version in force at the end of parse (3.7 default) */
+    /* Pre-3.7 opacity rule: the share of ambient + diffuse a surface keeps
+     * is 1 - filter * max(r, g, b) - transmit instead of 1 - filter -
+     * transmit.  Set at the end of parse when the scene's language version
+     * (the last #version, else +MV, else the 3.62 POV-Ray 3.7 assumes of a
+     * file without #version) rounds below 3.70 (measured, see trace.c). */
+    bool legacy_opacity;
 } Globals;
 
 /* sky_sphere: rays that miss every object see these pigments, evaluated

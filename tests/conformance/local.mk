@@ -20,6 +20,7 @@ CONFORMANCE_SCENES = \
 	scenes/checker.pov \
 	scenes/colors_inc.pov \
 	scenes/expressions.pov \
+	scenes/filter_unversioned.pov \
 	scenes/filtered_shadows.pov \
 	scenes/fog.pov \
 	scenes/fog_ground.pov \

@@ -372,8 +372,37 @@ static void test_media(void)
     scene_free(s);
 }
 
+/* The opacity rule of the language versions: a plane z = 2 of rgbft
+ * <.3,.6,.2,.5,.2>, ambient 0.1, diffuse 0.6, lit head-on by a white light
+ * at the camera, black background.  3.7 keeps (1 - f - t) = 0.3 of ambient
+ * + diffuse; before 3.7, (1 - f * max(P) - t) = 0.5 (max(P) = 0.6).  The
+ * filtered background adds nothing. */
+static void test_legacy_opacity(void)
+{
+    Scene *s = base_scene();
+    Object *pl = plane_new(&s->arena, v3(0, 0, -1), -2);
+    pl->texture = make_texture(s, colour(0.3, 0.6, 0.2, 0.5, 0.2), finish_default);
+    scene_add_object(s, pl);
+    Light l = {.kind = LIGHT_POINT, .pos = v3(0, 0, 0), .colour = rgb(1, 1, 1)};
+    scene_add_light(s, &l);
+    double P[3] = {0.3, 0.6, 0.2};
+    for (int legacy = 0; legacy <= 1; legacy++) {
+        s->globals.legacy_opacity = legacy;
+        float *b = render(s, 11, 11, 1, 0, 1, NULL);
+        const float *c = px(b, 11, 5, 5);
+        double keep = legacy ? 1.0 - 0.5 * 0.6 - 0.2 : 1.0 - 0.5 - 0.2;
+        int ok = 1;
+        for (int k = 0; k < 3; k++)
+            ok &= close_to(c[k], keep * 0.7 * P[k]);
+        check(ok, legacy ? "pre-3.7 opacity: 1 - f*max(P) - t" : "3.7 opacity: 1 - f - t");
+        free(b);
+    }
+    scene_free(s);
+}
+
 int main(void)
 {
+    test_legacy_opacity();
     test_media();
     test_spotlight();
     test_head_on();
