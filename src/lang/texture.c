@@ -31,16 +31,26 @@ static _Noreturn void unexpected(Parser *P, const char *block)
     lang_error(P, "unexpected %s in %s", lang_describe(&P->tok, b, sizeof b), block);
 }
 
+/* A copy in the parser's arena, as large as the pigment's kind needs. */
 Pigment *tex_copy_pigment(Parser *P, const Pigment *p)
 {
-    Pigment *n = lang_alloc(P, sizeof *n);
-    *n = *p;
-    return n;
+    size_t n = pigment_bytes(p);
+    Pigment *c = lang_alloc(P, n);
+    memcpy(c, p, n);
+    return c;
 }
 
-Pigment *tex_transform_pigment(Parser *P, const Pigment *p, const Transform *t)
+/* Load *w, a full-size working pigment, from p (which may be a compact
+ * solid: the fields it lacks take pigment_default's values). */
+static void pigment_load(Pigment *w, const Pigment *p)
 {
-    Pigment *n = tex_copy_pigment(P, p);
+    *w = pigment_default;
+    memcpy(w, p, pigment_bytes(p));
+}
+
+/* Compose t into pigment p's own transform (a new Transform). */
+static void pigment_transform(Parser *P, Pigment *p, const Transform *t)
+{
     Transform *nt = lang_alloc(P, sizeof *nt);
     if (p->trans) {
         *nt = *p->trans;
@@ -48,13 +58,19 @@ Pigment *tex_transform_pigment(Parser *P, const Pigment *p, const Transform *t)
     } else {
         *nt = *t;
     }
-    n->trans = nt;
+    p->trans = nt;
+}
+
+Pigment *tex_transform_pigment(Parser *P, const Pigment *p, const Transform *t)
+{
+    Pigment *n = tex_copy_pigment(P, p);
+    pigment_transform(P, n, t);
     return n;
 }
 
 static Pigment *solid_pigment(Parser *P, Colour c)
 {
-    Pigment *p = lang_alloc(P, sizeof *p);
+    Pigment *p = lang_alloc(P, PIGMENT_SOLID_BYTES);
     p->kind = PIG_SOLID;
     p->colour = c;
     return p;
@@ -79,13 +95,14 @@ static Pigment *list_entry(Parser *P)
  *         | 'octaves' F | 'omega' F | 'lambda' F */
 Pigment *tex_parse_pigment_body(Parser *P, const char *block)
 {
-    Pigment *p;
+    /* Built in a full-size working copy, stored at its kind's size. */
+    Pigment work, *p = &work;
     const Value *id = ident_of_kind(P, VAL_PIGMENT);
     if (id) {
-        p = tex_copy_pigment(P, id->p.pig);
+        pigment_load(p, id->p.pig);
         lang_advance(P);
     } else {
-        p = tex_copy_pigment(P, &pigment_default);
+        pigment_load(p, &pigment_default);
     }
     if (lang_accept(P, TOK_CHECKER)) {
         p->kind = PIG_CHECKER;
@@ -109,7 +126,7 @@ Pigment *tex_parse_pigment_body(Parser *P, const char *block)
     for (;;) {
         Transform t;
         if (xform_parse_item(P, &t))
-            p = tex_transform_pigment(P, p, &t);
+            pigment_transform(P, p, &t);
         else if (pat_parse_modifier(P, p))
             continue;
         else if (P->tok.kind == '}' || P->tok.kind == ']')
@@ -117,7 +134,7 @@ Pigment *tex_parse_pigment_body(Parser *P, const char *block)
         else
             unexpected(P, block);
     }
-    return p;
+    return tex_copy_pigment(P, p);
 }
 
 /* PIGMENT = 'pigment' '{' PIGMENT_BODY '}' */

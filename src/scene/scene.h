@@ -108,11 +108,17 @@ typedef struct Turbulence {
     double omega, lambda; /* defaults 0.5, 2 */
 } Turbulence;
 
+/* A solid pigment is stored without the fields after `trans` (a scene of
+ * a million spheres with a colour each holds a million of them):
+ * pigment_bytes() says how much of a Pigment is there, and only those
+ * bytes may be read or copied.  The renderer reads kind, colour and trans
+ * of a PIG_SOLID only. */
 typedef struct Pigment {
     PigmentKind kind;
     Colour colour;            /* PIG_SOLID */
-    struct Pigment *sub[2];   /* PIG_CHECKER: the two pigments */
     const Transform *trans;   /* world -> pattern via trans->inv; NULL = identity */
+    /* Not allocated for PIG_SOLID: */
+    struct Pigment *sub[2];   /* PIG_CHECKER: the two pigments */
     /* PIG_PATTERN: */
     PatternKind pattern;
     Vec3 axis;                /* PAT_GRADIENT: unit direction */
@@ -122,6 +128,12 @@ typedef struct Pigment {
     const BlendMap *map;      /* NULL: the pattern's built-in map */
     Turbulence turb;
 } Pigment;
+
+#define PIGMENT_SOLID_BYTES offsetof(Pigment, sub)
+static inline size_t pigment_bytes(const Pigment *p)
+{
+    return p->kind == PIG_SOLID ? PIGMENT_SOLID_BYTES : sizeof(Pigment);
+}
 
 typedef struct Finish {
     Rgb ambient;        /* default 0.1 */
