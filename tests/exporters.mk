@@ -9,9 +9,12 @@ SWITCHES_LOG_COMPILER = $(TEST_TIMEOUT) env POVTRACE=$(abs_top_builddir)/povtrac
 	$(SHELL) $(srcdir)/tests/exporters/check-exporter.sh
 EXPORTER_SCENES = \
 	reference/exporters/ase_benzene.switches \
+	reference/exporters/ase_slab.switches \
+	reference/exporters/freecad_std.switches \
 	reference/exporters/jmol_caffeine.switches \
 	reference/exporters/jmol_pept.switches \
 	reference/exporters/openbabel_caffeine.switches \
+	reference/exporters/openbabel_caffeine_spf.switches \
 	reference/exporters/openbabel_chloride_cst.switches \
 	reference/exporters/pymol_pept_sticks.switches \
 	reference/exporters/pymol_pept_surface.switches \

@@ -335,9 +335,21 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
 
 Object *mesh_parse_args(Parser *P, int kind, const Token *kw)
 {
-    (void)kw;
     Mesh *m = NULL;
-    Object *o = kind == TOK_MESH ? parse_mesh(P, &m) : parse_mesh2(P, &m);
+    Object *o;
+    Binding *b = P->tok.kind == TOK_IDENT ? sym_lookup(&P->tok) : NULL;
+    if (b && b->val.kind == VAL_OBJECT && b->val.p.obj->cls == &mesh_class) {
+        /* mesh2 { MESH_IDENT ... } (FreeCAD writes it): a copy of a declared
+         * mesh, its triangles shared, with the modifiers that follow. */
+        o = obj_copy(P, b->val.p.obj, &P->tok);
+        m = (Mesh *)o;
+        lang_advance(P);
+    } else if (b && b->val.kind == VAL_OBJECT) {
+        lang_error(P, "%s expected but found a %s identifier '%s'", lang_kind_name(kw->kind),
+                   b->val.p.obj->cls->name, P->tok.str);
+    } else {
+        o = kind == TOK_MESH ? parse_mesh(P, &m) : parse_mesh2(P, &m);
+    }
     for (;;) {
         if (lang_accept(P, TOK_INSIDE_VECTOR)) {
             Token at = P->tok;

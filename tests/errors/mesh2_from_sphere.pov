@@ -1,0 +1,2 @@
+#declare S = sphere { 0, 1 }
+mesh2 { S }
