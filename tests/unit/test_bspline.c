@@ -123,7 +123,7 @@ int main(void)
 
     /* 3. exact hits lie on the surface (at the knot parameters of the hit) */
     {
-        double ku[7] = {0, 0, 0, 1, 2, 2, 2}, kv[8] = {0, 0, 0, 0, 1, 2, 2, 2};
+        double ku[7] = {0, 0, 0, 1, 2, 2, 2}, kv[9] = {0, 0, 0, 0, 1, 2, 2, 2, 2};
         Vec3 cp[4 * 5];
         for (int r = 0; r < 4; r++)
             for (int c = 0; c < 5; c++)
