@@ -31,7 +31,7 @@
  * slab test never rejects a cell whose triangle the ray touches. */
 #define BICUBIC_BOX_PAD 1e-9
 
-static void bernstein(double t, double b[4], double db[4])
+void bicubic_bernstein(double t, double b[4], double db[4])
 {
     double s = 1.0 - t;
     b[0] = s * s * s;
@@ -47,8 +47,8 @@ static void bernstein(double t, double b[4], double db[4])
 Vec3 bicubic_eval(const Vec3 cp[16], double u, double v, Vec3 *du, Vec3 *dv)
 {
     double bu[4], dbu[4], bv[4], dbv[4];
-    bernstein(u, bu, dbu);
-    bernstein(v, bv, dbv);
+    bicubic_bernstein(u, bu, dbu);
+    bicubic_bernstein(v, bv, dbv);
     Vec3 p = v3(0, 0, 0), pu = v3(0, 0, 0), pv = v3(0, 0, 0);
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) {

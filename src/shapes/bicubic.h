@@ -28,6 +28,8 @@ typedef struct Bicubic {
 
 extern const ObjectClass bicubic_class;
 
+/* The cubic Bernstein basis at t in [0, 1] and its derivative. */
+void bicubic_bernstein(double t, double b[4], double db[4]);
 /* The Bezier surface point and its partial derivatives at (u, v) in
  * [0,1]^2 (du, dv may be NULL). */
 Vec3 bicubic_eval(const Vec3 cp[16], double u, double v, Vec3 *du, Vec3 *dv);

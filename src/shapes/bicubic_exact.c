@@ -46,25 +46,12 @@ typedef struct Ctx {
     int nroots;
 } Ctx;
 
-static void bern(double t, double b[4], double db[4])
-{
-    double s = 1.0 - t;
-    b[0] = s * s * s;
-    b[1] = 3.0 * t * s * s;
-    b[2] = 3.0 * t * t * s;
-    b[3] = t * t * t;
-    db[0] = -3.0 * s * s;
-    db[1] = 3.0 * s * s - 6.0 * t * s;
-    db[2] = 6.0 * t * s - 3.0 * t * t;
-    db[3] = 3.0 * t * t;
-}
-
 /* F and its Jacobian at (u, v) from the whole frame net. */
 static void eval_frame(const Ctx *c, double u, double v, double f[3], double fu[3], double fv[3])
 {
     double bu[4], dbu[4], bv[4], dbv[4];
-    bern(u, bu, dbu);
-    bern(v, bv, dbv);
+    bicubic_bernstein(u, bu, dbu);
+    bicubic_bernstein(v, bv, dbv);
     for (int k = 0; k < 3; k++)
         f[k] = fu[k] = fv[k] = 0.0;
     for (int i = 0; i < 4; i++)
