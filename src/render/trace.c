@@ -17,7 +17,8 @@
  * weight exceeds adc_bailout; reflected and refracted rays go one level
  * deeper, a ray passing straight through (no change of ior) keeps its level.
  * Under total internal reflection the transmitted term becomes the mirrored
- * ray, unscaled by filter/transmit. */
+ * ray, unscaled by filter/transmit, and the finish's reflection is not
+ * added to it. */
 #include "render/render.h"
 
 #include <float.h>
@@ -196,8 +197,53 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
     if (level >= mtl)
         return col;
 
-    /* Reflection. */
-    if (rgb_max(fn->reflection) > 0.0 || rgb_max(fn->reflection_min) > 0.0) {
+    /* The transmitted ray is worked out first: under total internal
+     * reflection it replaces the finish's own reflection. */
+    bool transmit = false, tir = false;
+    Rgb tf = rgb(0, 0, 0);
+    double tw = 0.0;
+    Ray tr = {p, r->d};
+    int tlevel = level;
+    MediumStack next;
+    if (pc.f > 0.0 || pc.t > 0.0) {
+        tf = rgb(pc.f * prgb.r + pc.t, pc.f * prgb.g + pc.t, pc.f * prgb.b + pc.t);
+        tw = weight * rgb_max(tf);
+        transmit = render_grey(tf) > adc && tw > adc;
+    }
+    if (transmit) {
+        next = *media;
+        double n1 = media_ior(media);
+        media_cross(&next, object_interior(o));
+        double n2 = media_ior(&next);
+        if (n1 != n2) {
+            /* Snell's law, vector form: t = eta d + (eta cos_i - cos_t) n. */
+            double eta = n1 / n2;
+            double k = 1.0 - eta * eta * (1.0 - cosv * cosv);
+            tlevel = level + 1;
+            if (k < 0.0) {
+                /* Total internal reflection: the ray is mirrored, stays
+                 * in the current medium, one level deeper, and is NOT
+                 * scaled by filter/transmit (measured: POV-Ray's glass
+                 * block of rgbt .95 shows TIR paths 1/.95 brighter than
+                 * with the scaling; without it 3843 channel values
+                 * differed, with it 3). */
+                tr.d = v3_norm(v3_madd(r->d, n, 2.0 * cosv));
+                next = *media;
+                tir = true;
+                tf = rgb(1, 1, 1);
+                tw = weight;
+            } else {
+                tr.d = v3_norm(v3_add(v3_scale(r->d, eta), v3_scale(n, eta * cosv - sqrt(k))));
+            }
+        }
+    }
+
+    /* Reflection, except under total internal reflection, where the
+     * mirrored transmitted ray is all POV-Ray 3.7 adds (measured: a glass
+     * box with reflection .3 is 20.6 % of pixels off POV-Ray at
+     * max_trace_level 3 when both are added, identical without; this was
+     * bench/scenes/glass_deep.pov's whole difference). */
+    if (!tir && (rgb_max(fn->reflection) > 0.0 || rgb_max(fn->reflection_min) > 0.0)) {
         double eta = 1.0;
         if (fn->fresnel) {
             MediumStack after = *media;
@@ -208,52 +254,18 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
         double w = weight * rgb_max(ra);
         if (w > adc) {
             Ray rr = {p, v3_norm(v3_madd(r->d, n, 2.0 * cosv))};
-            double tr;
-            Rgb rc = render_trace(ctx, cnt, &rr, tnext, level + 1, w, media, OBJ_NO_REFLECTION, &tr);
+            double trr;
+            Rgb rc = render_trace(ctx, cnt, &rr, tnext, level + 1, w, media, OBJ_NO_REFLECTION, &trr);
             col = rgb_add(col, rgb_mul(ra, rc));
         }
     }
 
     /* Transmission. */
-    if (pc.f > 0.0 || pc.t > 0.0) {
-        Rgb tf = rgb(pc.f * prgb.r + pc.t, pc.f * prgb.g + pc.t, pc.f * prgb.b + pc.t);
-        double w = weight * rgb_max(tf);
-        if (render_grey(tf) > adc && w > adc) {
-            MediumStack next = *media;
-            double n1 = media_ior(media);
-            media_cross(&next, object_interior(o));
-            double n2 = media_ior(&next);
-            Ray tr = {p, r->d};
-            int nlevel = level;
-            bool tir = false;
-            if (n1 != n2) {
-                /* Snell's law, vector form: t = eta d + (eta cos_i - cos_t) n. */
-                double eta = n1 / n2;
-                double k = 1.0 - eta * eta * (1.0 - cosv * cosv);
-                nlevel = level + 1;
-                if (k < 0.0) {
-                    /* Total internal reflection: the ray is mirrored, stays
-                     * in the current medium, one level deeper, and is NOT
-                     * scaled by filter/transmit (measured: POV-Ray's glass
-                     * block of rgbt .95 shows TIR paths 1/.95 brighter than
-                     * with the scaling; without it 3843 channel values
-                     * differed, with it 3). */
-                    tr.d = v3_norm(v3_madd(r->d, n, 2.0 * cosv));
-                    next = *media;
-                    tir = true;
-                } else {
-                    tr.d = v3_norm(v3_add(v3_scale(r->d, eta), v3_scale(n, eta * cosv - sqrt(k))));
-                }
-            }
-            if (tir) {
-                tf = rgb(1, 1, 1);
-                w = weight;
-            }
-            double tt;
-            Rgb tc = render_trace(ctx, cnt, &tr, tnext, nlevel, w, &next, skip_flags, &tt);
-            col = rgb_add(col, rgb_mul(tf, tc));
-            *trans = render_grey(tf) * tt;
-        }
+    if (transmit) {
+        double tt;
+        Rgb tc = render_trace(ctx, cnt, &tr, tnext, tlevel, tw, &next, skip_flags, &tt);
+        col = rgb_add(col, rgb_mul(tf, tc));
+        *trans = render_grey(tf) * tt;
     }
     return col;
 }

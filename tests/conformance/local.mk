@@ -46,6 +46,7 @@ CONFORMANCE_SCENES = \
 	scenes/scale_1e-4.pov \
 	scenes/scale_1e6.pov \
 	scenes/refraction.pov \
+	scenes/refraction_tir_reflection.pov \
 	scenes/showcase.pov \
 	scenes/sky_sphere.pov \
 	scenes/specular.pov \
