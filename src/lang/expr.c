@@ -437,6 +437,27 @@ static void identifier_value(Parser *P, Num *out)
                sym_kind_name(v->kind), P->tok.str);
 }
 
+/* STRING_COMPARISON = STRING ('<' | '<=' | '=' | '!=' | '>=' | '>') STRING,
+ * inside parentheses only, as the other comparisons: 1 or 0 by byte order
+ * (measured on POV-Ray 3.7: ("B" < "a") is 1, ("ab" >= "a") is 1, and
+ * (S = "xy") works in #if). */
+static void string_comparison(Parser *P, Num *out)
+{
+    const char *a = str_parse(P);
+    Token op = P->tok;
+    int k = op.kind;
+    if (k != '<' && k != TOK_LE && k != '=' && k != TOK_NE && k != TOK_GE && k != '>')
+        lang_error(P, "comparison operator expected after a string in an expression");
+    lang_advance(P);
+    if (!str_starts(P))
+        lang_error(P, "string expected after operator %s", lang_kind_name(k));
+    const char *b = str_parse(P);
+    int c = strcmp(a, b);
+    bool r = k == '<' ? c < 0 : k == TOK_LE ? c <= 0 : k == '=' ? c == 0
+           : k == TOK_NE ? c != 0 : k == TOK_GE ? c >= 0 : c > 0;
+    set_float(out, r ? 1.0 : 0.0);
+}
+
 /* PRIMARY = NUMBER | '(' EXPR ')' | VECTOR_LITERAL | IDENT | CONSTANT
  *         | FUNCTION '(' ARGS ')' | COLOUR_KEYWORD EXPR | (color|colour) COLOUR
  *         | (red|green|blue|filter|transmit) FLOAT */
@@ -445,6 +466,10 @@ static void primary(Parser *P, Num *out)
     if (P->have_pending) {
         P->have_pending = false;
         *out = P->pending;
+        return;
+    }
+    if (P->rel && str_starts(P)) {
+        string_comparison(P, out);
         return;
     }
     int kind = P->tok.kind;
