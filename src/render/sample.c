@@ -107,9 +107,19 @@ static Sample subdivide(const RenderCtx *ctx, RenderCounters *cnt, double px, do
     double thr = ctx->opt->aa_threshold;
     bool split = false;
     if (depth > 0) {
+        /* The corners' compared values are taken once (12 pow calls, not
+         * up to 36 through sample_diff); the sums are the same expression
+         * as sample_diff's, so the decisions are the same. */
+        double g[4][3];
+        for (int i = 0; i < 4; i++) {
+            g[i][0] = aa_channel(c[i].r, inv_gamma);
+            g[i][1] = aa_channel(c[i].g, inv_gamma);
+            g[i][2] = aa_channel(c[i].b, inv_gamma);
+        }
         for (int i = 0; i < 4 && !split; i++)
             for (int j = i + 1; j < 4 && !split; j++)
-                split = sample_diff(&c[i], &c[j], inv_gamma) >= thr;
+                split = fabs(g[i][0] - g[j][0]) + fabs(g[i][1] - g[j][1]) +
+                            fabs(g[i][2] - g[j][2]) >= thr;
     }
     if (!split) {
         Sample m = {(c[0].r + c[1].r + c[2].r + c[3].r) * 0.25,
