@@ -15,7 +15,9 @@
 # Prints medians and ratios (povray / povtrace: > 1 means povtrace is
 # faster or smaller) to stdout and BUILD_DIR/bench/out/bench.txt, and
 # draws the ratios to BUILD_DIR/bench/out/ratios.png with gnuplot.
-# SCENES="a b" limits the run to those names; RUNS overrides the counts.
+# SCENES="a b" limits the run to those names; RUNS overrides the counts;
+# THREADS=n renders with n threads in both programs (+WTn; default: all
+# cores), e.g. THREADS=1 for the single-thread table of issue 6.
 set -e
 b=$(cd "${1:-.}" && pwd)
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,6 +34,8 @@ command -v povray >/dev/null 2>&1 || { echo "run.sh: povray not available: nothi
 povinc=/usr/share/povray-3.7/include
 export POVINI="$src/reference/povray.ini"
 base=$(grep -v '^#' "$src/reference/SWITCHES" | grep -v '^[[:space:]]*$' | head -n 1 | sed 's/-GA//')
+wt=""
+[ -n "$THREADS" ] && wt="+WT$THREADS"
 
 # one PROG SCENE_PATH TAG SWITCHES...: a single run; appends
 # "TAG parse build trace wall_ms rss_kb" to $tmp/res.
@@ -42,12 +46,12 @@ one() {
     dir=$(dirname "$scene")
     if [ "$prog" = povtrace ]; then
         set -- $(cd "$dir" && "$R" -o "$tmp/log" 1 "$b/povtrace" +I"$scene" +O"$tmp/pt.png" \
-                 +L"$dir" +L"$povinc" "$@" +V)
+                 +L"$dir" +L"$povinc" "$@" $wt +V)
         awk '/^Parse Time/ {p=$3} /^Prepare Time/ {q=$3} /^Trace Time/ {t=$3}
              END {printf "%s %s %s ", p, q, t}' "$tmp/log" >"$tmp/phase"
     else
         set -- $(cd "$dir" && "$R" -o "$tmp/log" 1 povray +I"$scene" +O"$tmp/pov.png" \
-                 +L"$dir" +L"$povinc" "$@")
+                 +L"$dir" +L"$povinc" "$@" $wt)
         for k in Parse Bounding Trace; do
             v=$(sed -n "s/.*$k Time:.*(\([0-9.]*\) seconds).*/\1/p" "$tmp/log" | head -n 1)
             printf '%s ' "${v:-0}"
@@ -104,7 +108,7 @@ hdr() {
 
 : >"$tmp/table"
 {
-echo "run.sh: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores shared with other jobs (load $(cut -d' ' -f1-3 /proc/loadavg)): medians, noisy"
+echo "run.sh: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores shared with other jobs, threads ${THREADS:-all} (load $(cut -d' ' -f1-3 /proc/loadavg)): medians, noisy"
 hdr
 for f in "$src"/scenes/*.pov; do
     name=$(basename "$f" .pov)

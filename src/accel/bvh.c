@@ -8,6 +8,7 @@
 #include <float.h>
 #include <math.h>
 
+#include "math/raybox.h"
 #include "shapes/shapes.h"
 #include "util/alloc.h"
 
@@ -16,69 +17,13 @@
  * traversal down a depth-d path holds at most d + 1 entries. */
 #define BVH_STACK 160
 
-/* Slack on the slab interval, relative to |t|.  The slab distances are
- * computed in double from float boxes rounded outward; a surface lying on
- * its own box (a box, a disc in a coordinate plane) yields a hit t and a
- * slab t that may differ in the last bits.  Widening the interval by
- * 1e-9 |t| (far above the 1e-16 relative rounding, far below any object
- * size that matters) makes the test conservative, as Ize ("Robust BVH ray
- * traversal", JCGT 2013) does with his 1 + 2 gamma factor. */
-#define BVH_SLAB_SLACK 1e-9
-
-/* The end of every slab test: does [t0, t1] (narrowed by the three slabs)
- * hold a point, up to the slack?  An infinite t0 (or -infinite t1) comes
- * from a box beside a ray that runs parallel to one of its slabs (a zero
- * direction component: orthographic cameras, lights straight above) and is
- * a miss; without this check the slack term became infinite and every such
- * box was "met" (an orthographic view of a 108,000-atom crystal visited
- * the whole tree for every ray: 45,000 box tests instead of ~100). */
-static inline bool slab_meet(double t0, double t1)
-{
-    if (!(t0 < INFINITY) || !(t1 > -INFINITY))
-        return false;
-    return t0 <= t1 + BVH_SLAB_SLACK * (fabs(t0) + fabs(t1));
-}
-
-/* Ray data the slab test needs, computed once per query.  inv = 1/d keeps
- * the sign of a zero component (1/-0 = -inf), so `neg` picks the near
- * plane as in Williams et al., "An efficient and robust ray-box
- * intersection algorithm", JGT 2005. */
-typedef struct RayPre {
-    double o[3], inv[3];
-    int neg[3];
-} RayPre;
-
-static RayPre ray_pre(const Ray *r)
-{
-    RayPre p;
-    double d[3] = {r->d.x, r->d.y, r->d.z};
-    p.o[0] = r->o.x;
-    p.o[1] = r->o.y;
-    p.o[2] = r->o.z;
-    for (int a = 0; a < 3; a++) {
-        p.inv[a] = 1.0 / d[a];
-        p.neg[a] = signbit(p.inv[a]) ? 1 : 0;
-    }
-    return p;
-}
-
-/* Does the segment (t0, t1) of the ray meet the node's box?  A product
- * 0 * inf (origin on a slab plane of a ray parallel to it) is NaN; the
- * comparisons below are false for NaN, so such a slab does not narrow the
- * interval: the test errs on the side of a hit, never a miss. */
-static inline bool slab_hit(const BvhNode *n, const RayPre *p, double t0, double t1,
+/* Does the segment (t0, t1) of the ray meet the node's box?  (The test is
+ * math/raybox.h's, shared with CSG, meshes and patches.) */
+static inline bool slab_hit(const BvhNode *n, const RayBox *p, double t0, double t1,
                             BvhCounts *c)
 {
     c->box_tests++;
-    for (int a = 0; a < 3; a++) {
-        double tn = ((double)n->b[p->neg[a]][a] - p->o[a]) * p->inv[a];
-        double tf = ((double)n->b[1 - p->neg[a]][a] - p->o[a]) * p->inv[a];
-        if (tn > t0)
-            t0 = tn;
-        if (tf < t1)
-            t1 = tf;
-    }
-    return slab_meet(t0, t1);
+    return raybox_hit_f(p, n->b6, t0, t1);
 }
 
 /* Does the segment (t0, t1) meet box b (an object's own world box, in a
@@ -86,21 +31,12 @@ static inline bool slab_hit(const BvhNode *n, const RayPre *p, double t0, double
  * costs many box tests; a sphere's test is about as cheap as a box test,
  * so spheres skip it (bench/bvh_cross's list/tree crossover was measured
  * on spheres).  Infinite boxes meet every ray (no special case needed). */
-static inline bool own_box_hit(const Object *o, const BBox *b, const RayPre *p, double t0,
+static inline bool own_box_hit(const Object *o, const BBox *b, const RayBox *p, double t0,
                                double t1)
 {
     if (o->cls == &sphere_class)
         return true;
-    const double lo[3] = {b->lo.x, b->lo.y, b->lo.z}, hi[3] = {b->hi.x, b->hi.y, b->hi.z};
-    for (int a = 0; a < 3; a++) {
-        double tn = ((p->neg[a] ? hi[a] : lo[a]) - p->o[a]) * p->inv[a];
-        double tf = ((p->neg[a] ? lo[a] : hi[a]) - p->o[a]) * p->inv[a];
-        if (tn > t0)
-            t0 = tn;
-        if (tf < t1)
-            t1 = tf;
-    }
-    return slab_meet(t0, t1);
+    return raybox_hit_d(p, b->lo, b->hi, t0, t1);
 }
 
 /* Nearest-hit state shared by the list and tree loops. */
@@ -168,7 +104,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     hitlist_init(&s.hl, buf, 16);
     for (int i = 0; i < b->n_unbounded; i++)
         near_try(&s, b->unbounded[i], b->unb_order[i]);
-    RayPre p = ray_pre(r);
+    RayBox p = raybox_pre(r->o, r->d);
     if (b->flat) {
         for (int i = 0; i < b->n_prims; i++)
             if (own_box_hit(b->objs[i], &b->boxes[i], &p, tmin, s.best))
@@ -191,7 +127,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
                 /* Children tested here; the near one (by the direction's
                  * sign on the split axis) is visited next, the far one
                  * pushed. */
-                int nf = p.neg[n->axis];
+                int nf = p.near[n->axis] > 2; /* 1: direction negative on the axis */
                 const BvhNode *cn = &b->nodes[n->first + (uint32_t)nf];
                 const BvhNode *cf = &b->nodes[n->first + (uint32_t)(1 - nf)];
                 bool hn = slab_hit(cn, &p, tmin, s.best, counts),
@@ -219,7 +155,7 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     for (int i = 0; i < b->n_unbounded; i++)
         if (!(b->unbounded[i]->flags & skip_flags) && visit(ctx, b->unbounded[i]))
             return true;
-    RayPre p = ray_pre(r);
+    RayBox p = raybox_pre(r->o, r->d);
     if (b->flat) {
         for (int i = 0; i < b->n_prims; i++)
             if (!(b->objs[i]->flags & skip_flags) &&
@@ -243,7 +179,7 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
                     return true;
             }
         } else {
-            int nf = p.neg[n->axis];
+            int nf = p.near[n->axis] > 2; /* 1: direction negative on the axis */
             stack[sp++] = n->first + (uint32_t)(1 - nf);
             stack[sp++] = n->first + (uint32_t)nf;
         }

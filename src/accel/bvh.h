@@ -28,7 +28,10 @@
  * `axis` (child 0 holds the lower centroids); a leaf holds prims
  * [first, first + count). */
 typedef struct BvhNode {
-    float b[2][3];
+    union {
+        float b[2][3];
+        float b6[6]; /* the same six numbers, as math/raybox.h reads a box */
+    };
     uint32_t first;
     uint16_t count;
     uint16_t axis;

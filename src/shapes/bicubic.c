@@ -17,6 +17,7 @@
  * patch parameters at the hit (affine over each triangle). */
 #include "shapes/bicubic.h"
 
+#include "math/raybox.h"
 #include "scene/arena.h"
 #include "shapes/polytri.h"
 
@@ -98,32 +99,6 @@ static void box_join(BBox *b, const BBox *c)
     b->hi = v3_max(b->hi, c->hi);
 }
 
-/* Does the ray meet box b at some t in [tmin, tmax] (slab test; boxes are
- * padded by the caller's tolerance through tmin/tmax being inclusive)? */
-static bool ray_box(const BBox *b, Vec3 o, Vec3 inv, double tmin, double tmax)
-{
-    double lo[3] = {b->lo.x, b->lo.y, b->lo.z}, hi[3] = {b->hi.x, b->hi.y, b->hi.z};
-    double oo[3] = {o.x, o.y, o.z}, ii[3] = {inv.x, inv.y, inv.z};
-    for (int k = 0; k < 3; k++) {
-        double t0 = (lo[k] - oo[k]) * ii[k], t1 = (hi[k] - oo[k]) * ii[k];
-        if (isnan(t0) || isnan(t1)) { /* direction 0 with the origin on a face */
-            if (oo[k] < lo[k] || oo[k] > hi[k])
-                return false;
-            continue;
-        }
-        if (t0 > t1) {
-            double s = t0;
-            t0 = t1;
-            t1 = s;
-        }
-        tmin = fmax(tmin, t0);
-        tmax = fmin(tmax, t1);
-        if (tmin > tmax)
-            return false;
-    }
-    return true;
-}
-
 /* The two triangles of cell (i, j): corners in grid order. */
 static void cell_tri(const Bicubic *b, int i, int j, int k, Vec3 p[3], int idx[3])
 {
@@ -174,15 +149,16 @@ static int bicubic_intersect(const Object *o, const Ray *r, double tmin, double 
                              HitList *out)
 {
     const Bicubic *b = (const Bicubic *)o;
-    Vec3 inv = v3(1.0 / r->d.x, 1.0 / r->d.y, 1.0 / r->d.z);
-    if (!ray_box(&b->box, r->o, inv, tmin, tmax))
+    RayBox rb = raybox_pre(r->o, r->d);
+    if (!raybox_hit_d(&rb, b->box.lo, b->box.hi, tmin, tmax))
         return 0;
     if (b->exact)
         return bicubic_exact_intersect(b, r, tmin, tmax, out);
     int n = 0;
     for (int bi = 0; bi < b->nbu; bi++)
         for (int bj = 0; bj < b->nbv; bj++) {
-            if (!ray_box(&b->block[bi * b->nbv + bj], r->o, inv, tmin, tmax))
+            if (!raybox_hit_d(&rb, b->block[bi * b->nbv + bj].lo, b->block[bi * b->nbv + bj].hi, tmin,
+                              tmax))
                 continue;
             int ie = bi * b->bs + b->bs, je = bj * b->bs + b->bs;
             if (ie > b->nu)
@@ -191,7 +167,8 @@ static int bicubic_intersect(const Object *o, const Ray *r, double tmin, double 
                 je = b->nv;
             for (int i = bi * b->bs; i < ie; i++)
                 for (int j = bj * b->bs; j < je; j++)
-                    if (ray_box(&b->cell[i * b->nv + j], r->o, inv, tmin, tmax))
+                    if (raybox_hit_d(&rb, b->cell[i * b->nv + j].lo, b->cell[i * b->nv + j].hi,
+                                     tmin, tmax))
                         n += cell_hits(b, i, j, r, tmin, tmax, out);
         }
     return n;

@@ -27,6 +27,7 @@
 
 #include <string.h>
 
+#include "math/raybox.h"
 #include "scene/arena.h"
 
 /* The region a child occupies, for bounding: an inverted child fills
@@ -50,47 +51,12 @@ static BBox box_join(BBox a, BBox b)
     return r;
 }
 
-/* A ray with its reciprocal direction, for the slab tests of one node's
- * children (computed once per node, not once per child and axis). */
-typedef struct SlabRay {
-    Vec3 o, inv; /* inv = 1/d per axis: +-inf where d is 0 */
-} SlabRay;
-
-static SlabRay slab_ray(const Ray *r)
+/* Does the ray meet child box b within (tmin, tmax)?  The slab test is
+ * math/raybox.h's (the ray's part computed once per node, not once per
+ * child and axis). */
+static bool ray_meets_box(const BBox *b, const RayBox *r, double tmin, double tmax)
 {
-    SlabRay s = {r->o, v3(1.0 / r->d.x, 1.0 / r->d.y, 1.0 / r->d.z)};
-    return s;
-}
-
-/* One axis of the slab test: narrows [*t0, *t1] to the slab lo..hi.  With
- * inv = +-inf (a zero direction component) and the origin inside the slab
- * the products are -inf and +inf, so nothing narrows; outside it they are
- * both +inf or both -inf and the interval empties.  An origin exactly on a
- * slab face gives 0 * inf = NaN, which the comparisons below ignore (the
- * face counts as inside).  The infinite box of unbounded objects (+-DBL_MAX)
- * needs no special case: its slabs never narrow a finite interval. */
-static inline void slab_axis(double o, double inv, double lo, double hi, double *t0, double *t1)
-{
-    double ta = (lo - o) * inv, tb = (hi - o) * inv;
-    if (ta > tb) {
-        double t = ta;
-        ta = tb;
-        tb = t;
-    }
-    if (ta > *t0)
-        *t0 = ta;
-    if (tb < *t1)
-        *t1 = tb;
-}
-
-/* Does the ray meet box b within (tmin, tmax)? */
-static bool ray_meets_box(const BBox *b, const SlabRay *r, double tmin, double tmax)
-{
-    double t0 = tmin, t1 = tmax;
-    slab_axis(r->o.x, r->inv.x, b->lo.x, b->hi.x, &t0, &t1);
-    slab_axis(r->o.y, r->inv.y, b->lo.y, b->hi.y, &t0, &t1);
-    slab_axis(r->o.z, r->inv.z, b->lo.z, b->hi.z, &t0, &t1);
-    return t0 <= t1 && t0 < INFINITY; /* t0 = inf: beside a parallel slab */
+    return raybox_hit_d(r, b->lo, b->hi, tmin, tmax);
 }
 
 /* Margin of the quick inside test below, relative to |p| + 1: far larger
@@ -209,7 +175,7 @@ static bool ray_in_bounds(const Csg *c, const Ray *r, double tmin, double tmax)
         const Object *b = c->children[j];
         if (object_inside(b, r->o))
             continue;
-        SlabRay sr = slab_ray(r);
+        RayBox sr = raybox_pre(r->o, r->d);
         if (!ray_meets_box(&c->boxes[j], &sr, tmin, tmax))
             return false;
         hitlist_init(&hl, buf, 8);
@@ -232,7 +198,7 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
     int last = (c->kind == CSG_CLIP || c->kind == CSG_BOUND) ? 1 : c->n;
     if (c->kind == CSG_BOUND && !ray_in_bounds(c, r, tmin, tmax))
         return 0;
-    SlabRay sr = slab_ray(r);
+    RayBox sr = raybox_pre(r->o, r->d);
     for (int i = 0; i < last; i++) {
         const Object *ch = c->children[i];
         if (!ray_meets_box(&c->boxes[i], &sr, tmin, tmax))

@@ -19,7 +19,12 @@ typedef struct MeshTri {
 /* A BVH node: float box rounded outward; inner (count 0): children at
  * first and first + 1; leaf: tris [first, first + count). */
 typedef struct MeshNode {
-    float lo[3], hi[3];
+    union {
+        struct {
+            float lo[3], hi[3];
+        };
+        float b6[6]; /* lo then hi, as math/raybox.h reads a box */
+    };
     uint32_t first;
     uint32_t count;
 } MeshNode;

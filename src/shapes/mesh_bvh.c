@@ -6,6 +6,7 @@
  * and vertices do not slip between neighbouring triangles. */
 #include <float.h>
 
+#include "math/raybox.h"
 #include "shapes/mesh.h"
 #include "shapes/polytri.h"
 
@@ -139,40 +140,17 @@ bool mesh_bvh_build(Arena *a, Mesh *m)
     return true;
 }
 
-static bool node_hit(const MeshNode *nd, Vec3 o, Vec3 inv, double tmin, double tmax)
-{
-    double oo[3] = {o.x, o.y, o.z}, ii[3] = {inv.x, inv.y, inv.z};
-    for (int k = 0; k < 3; k++) {
-        double t0 = (nd->lo[k] - oo[k]) * ii[k], t1 = (nd->hi[k] - oo[k]) * ii[k];
-        if (isnan(t0) || isnan(t1)) {
-            if (oo[k] < nd->lo[k] || oo[k] > nd->hi[k])
-                return false;
-            continue;
-        }
-        if (t0 > t1) {
-            double s = t0;
-            t0 = t1;
-            t1 = s;
-        }
-        tmin = pt_fmax(tmin, t0);
-        tmax = pt_fmin(tmax, t1);
-        if (tmin > tmax)
-            return false;
-    }
-    return true;
-}
-
 int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, HitList *out)
 {
     if (!m->bvh.n_nodes)
         return 0;
-    Vec3 inv = v3(1.0 / r->d.x, 1.0 / r->d.y, 1.0 / r->d.z);
+    RayBox rb = raybox_pre(r->o, r->d);
     uint32_t stack[MESH_STACK];
     int sp = 0, n = 0;
     stack[sp++] = 0;
     while (sp) {
         const MeshNode *nd = &m->bvh.nodes[stack[--sp]];
-        if (!node_hit(nd, r->o, inv, tmin, tmax))
+        if (!raybox_hit_f(&rb, nd->b6, tmin, tmax))
             continue;
         if (nd->count == 0) {
             stack[sp++] = nd->first;
