@@ -54,7 +54,15 @@ typedef struct Nearest {
 void bvh_count(BvhCounts *c, const Object *o, int hits)
 {
     c->tests++;
-    int k = 0;
+    /* The kind of the previous call first: consecutive calls mostly test
+     * objects of one kind (a leaf's, a CSG's children). */
+    int k = c->last_kind;
+    if (k < c->n_kinds && c->cls[k] == o->cls) {
+        c->kind_tests[k]++;
+        c->kind_hits[k] += hits > 0;
+        return;
+    }
+    k = 0;
     while (k < c->n_kinds && c->cls[k] != o->cls)
         k++;
     if (k == c->n_kinds) {
@@ -65,6 +73,7 @@ void bvh_count(BvhCounts *c, const Object *o, int hits)
             k = BVH_KINDS - 1;
         }
     }
+    c->last_kind = k;
     c->kind_tests[k]++;
     c->kind_hits[k] += hits > 0;
 }

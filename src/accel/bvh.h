@@ -75,6 +75,7 @@ typedef struct BvhCounts {
     const ObjectClass *cls[BVH_KINDS];
     unsigned long long kind_tests[BVH_KINDS], kind_hits[BVH_KINDS];
     int n_kinds;
+    int last_kind; /* the slot of the previous call (a guess, checked) */
 } BvhCounts;
 
 /* Count one intersection call of o that found `hits` hits. */

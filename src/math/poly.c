@@ -72,6 +72,8 @@
 #include <math.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 /* Newton polish steps after a closed-form root (each halves the number of
  * wrong digits of a simple root; 4 take a 1e-4 start to full precision). */
@@ -148,22 +150,31 @@ static double polish_root(const double *c, int n, double x)
     return x;
 }
 
-/* v^(1/i) without pow() for the degrees the solvers meet (pow was 20% of
- * a torus render); only the binary exponent of the result is used. */
-static double root_i(double v, int i)
+/* floor(a / b) for b > 0 (C's division truncates toward zero). */
+static inline int floor_div(int a, int b)
 {
-    switch (i) {
-    case 1: return v;
-    case 2: return sqrt(v);
-    case 3: return cbrt(v);
-    case 4: return sqrt(sqrt(v));
-    default: return pow(v, 1.0 / i);
-    }
+    int q = a / b;
+    return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+/* Binary exponent E of a finite v > 0 (v = m 2^E, 1 <= m < 2), read from
+ * its bits; subnormals through ilogb(). */
+static inline int binary_exponent(double v)
+{
+    uint64_t u;
+    memcpy(&u, &v, sizeof u);
+    int field = (int)((u >> 52) & 0x7ff);
+    return field ? field - 1023 : ilogb(v);
 }
 
 /* Lower the degree past zero leading coefficients; copy into m (monic) and
  * rescale: m describes q(y) = p(s y) / (c0 s^n), with s a power of two.
- * Returns the degree (-1: the zero polynomial), *s the scale. */
+ * Returns the degree (-1: the zero polynomial), *s the scale.
+ * The scale is 2^(E + 1) for E the binary exponent of the Fujiwara-like
+ * bound max |c_i / c_0|^(1/i).  That exponent is max floor(E_i / i), E_i
+ * the exponent of |c_i / c_0| (v = m 2^E with 1 <= m < 2 gives v^(1/i) =
+ * m^(1/i) 2^(E/i) and 1 <= m^(1/i) 2^(E/i - floor(E/i)) < 2), so no root
+ * is taken: cbrt, frexp and ldexp were a fifth of a torus render. */
 static int poly_normalise(const double *c, int n, double *m, double *s)
 {
     int k = 0;
@@ -174,17 +185,29 @@ static int poly_normalise(const double *c, int n, double *m, double *s)
     if (deg < 0)
         return -1;
     const double *cc = c + k;
-    /* Fujiwara-like bound: max |c_i / c_0|^(1/i). */
-    double bound = 0.0;
+    bool any = false, finite = true;
+    int eb = 0;
     for (int i = 1; i <= deg; i++) {
         double v = fabs(cc[i] / cc[0]);
-        if (v > 0.0)
-            bound = pt_fmax(bound, root_i(v, i));
+        if (!(v > 0.0))
+            continue;
+        if (!isfinite(v)) {
+            finite = false;
+            break;
+        }
+        int e = floor_div(binary_exponent(v), i);
+        if (!any || e > eb)
+            eb = e;
+        any = true;
     }
-    if (bound > 0.0 && isfinite(bound)) {
-        int e;
-        frexp(bound, &e);
-        *s = ldexp(1.0, e);
+    if (any && finite) {
+        int e = eb + 1;
+        if (e >= -1022 && e <= 1023) {
+            uint64_t u = (uint64_t)(e + 1023) << 52;
+            memcpy(s, &u, sizeof u);
+        } else {
+            *s = ldexp(1.0, e);
+        }
     }
     double sp = 1.0;
     m[0] = 1.0;

@@ -57,7 +57,8 @@ static inline bool raybox_meet(double t0, double t1)
 {
     if (!(t0 < INFINITY) || !(t1 > -INFINITY))
         return false;
-    return t0 <= t1 + RAYBOX_SLACK * (fabs(t0) + fabs(t1));
+    /* The common case first: the slack is only needed for a near miss. */
+    return t0 <= t1 || t0 <= t1 + RAYBOX_SLACK * (fabs(t0) + fabs(t1));
 }
 
 /* Contract: does the segment (t0, t1) of the ray meet the box whose near
