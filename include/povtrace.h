@@ -111,6 +111,7 @@ typedef struct PtStats {
     int n_kinds;
     unsigned long long bbox_tests;        /* BVH node box tests */
     unsigned long long shadow_cache_hits; /* feelers settled by the last blocker */
+    unsigned long long radiosity_values;  /* irradiance values cached by the pretrace */
 } PtStats;
 
 void pt_options_default(PtOptions *opt);

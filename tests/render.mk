@@ -16,3 +16,7 @@ check_PROGRAMS += tests/unit/test_quadric
 tests_unit_test_quadric_SOURCES = tests/unit/test_quadric.c
 tests_unit_test_quadric_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_quadric
+check_PROGRAMS += tests/unit/test_radiosity
+tests_unit_test_radiosity_SOURCES = tests/unit/test_radiosity.c
+tests_unit_test_radiosity_LDADD = $(PT_LIBS)
+TESTS += tests/unit/test_radiosity

@@ -311,7 +311,7 @@ static void parse_light(Parser *P)
 }
 
 /* GLOBALS = global_settings '{' { assumed_gamma F | max_trace_level F
- *   | adc_bailout F | ambient_light COLOUR } '}' */
+ *   | adc_bailout F | ambient_light COLOUR | RADIOSITY } '}' */
 static void parse_global_settings(Parser *P)
 {
     lang_expect(P, TOK_GLOBAL_SETTINGS);
@@ -335,6 +335,7 @@ static void parse_global_settings(Parser *P)
         case TOK_MAX_TRACE_LEVEL: g->max_trace_level = (int)expr_float(P); break;
         case TOK_ADC_BAILOUT: g->adc_bailout = expr_float(P); break;
         case TOK_AMBIENT_LIGHT: g->ambient_light = colour_rgb(expr_colour(P)); break;
+        case TOK_RADIOSITY: rad_parse_settings(P, &it); break;
         default:
             P->tok = it;
             unexpected(P, "global_settings");

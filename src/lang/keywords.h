@@ -88,7 +88,16 @@
     K(RADIAL, "radial") K(RAMP_WAVE, "ramp_wave") K(SINE_WAVE, "sine_wave") \
     K(SKY_SPHERE, "sky_sphere") K(SPIRAL1, "spiral1") K(SPOTTED, "spotted") \
     K(TRIANGLE_WAVE, "triangle_wave") K(TURB_DEPTH, "turb_depth") \
-    K(TURBULENCE, "turbulence") K(WOOD, "wood")
+    K(TURBULENCE, "turbulence") K(WOOD, "wood") \
+    /* radiosity (issue 7) */ \
+    K(RADIOSITY, "radiosity") K(ALWAYS_SAMPLE, "always_sample") \
+    K(BRIGHTNESS, "brightness") K(COUNT, "count") K(ERROR_BOUND, "error_bound") \
+    K(GRAY_THRESHOLD, "gray_threshold") K(LOW_ERROR_FACTOR, "low_error_factor") \
+    K(MAX_SAMPLE, "max_sample") K(MAXIMUM_REUSE, "maximum_reuse") \
+    K(MINIMUM_REUSE, "minimum_reuse") K(NEAREST_COUNT, "nearest_count") \
+    K(NO_RADIOSITY, "no_radiosity") K(PRETRACE_START, "pretrace_start") \
+    K(PRETRACE_END, "pretrace_end") K(RECURSION_LIMIT, "recursion_limit") \
+    K(SUBSURFACE, "subsurface")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -122,7 +131,7 @@
     X("omnimax") X("ovus") X("panoramic") \
     X("parametric") X("photons") X("planar") X("poly") \
     X("prism") X("projected_through") X("quartic") \
-    X("quick_color") X("radiosity") X("rainbow") \
+    X("quick_color") X("rainbow") \
     X("ripples") \
     X("sor") X("sphere_sweep") X("spherical") \
     X("spline") \

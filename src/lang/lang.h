@@ -461,6 +461,11 @@ void pat_parse_turb_item(Parser *P, const Token *kw, Turbulence *t);
 void atmos_parse_sky_sphere(Parser *P); /* at 'sky_sphere' */
 void atmos_parse_fog(Parser *P);        /* at 'fog' */
 
+/* ---- radsettings.c: global_settings { radiosity { } } -------------------- */
+
+/* After 'radiosity' (token kw, for messages). */
+void rad_parse_settings(Parser *P, const Token *kw);
+
 /* ---- objects.c ---------------------------------------------------------------- */
 
 bool obj_starts(Parser *P);

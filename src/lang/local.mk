@@ -5,4 +5,5 @@ libpovtrace_a_SOURCES += src/lang/keywords.h src/lang/lang.h src/lang/diag.c \
 	src/lang/api.c
 libpovtrace_a_SOURCES += src/lang/flow.c src/lang/macro.c src/lang/dirio.c \
 	src/lang/builtin.c src/lang/array.c src/lang/func.h src/lang/func.c \
-	src/lang/funcparse.c src/lang/pattern.c src/lang/atmos.c
+	src/lang/funcparse.c src/lang/pattern.c src/lang/atmos.c \
+	src/lang/radsettings.c

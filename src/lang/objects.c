@@ -51,7 +51,7 @@ static Texture *own_texture(Parser *P, Object *o)
 }
 
 /* MODIFIER = PIGMENT | FINISH | TEXTURE | INTERIOR | TRANSFORM_ITEM
- *          | no_shadow | no_image | no_reflection | double_illuminate
+ *          | no_shadow | no_image | no_reflection | no_radiosity | double_illuminate
  *          | hollow [BOOL] | inverse
  *          | open | sturm | clipped_by {...} | bounded_by {...}  (shapes.c) */
 static bool parse_modifier(Parser *P, Object **op)
@@ -77,6 +77,7 @@ static bool parse_modifier(Parser *P, Object **op)
     case TOK_NO_SHADOW: (*op)->flags |= OBJ_NO_SHADOW; break;
     case TOK_NO_IMAGE: (*op)->flags |= OBJ_NO_IMAGE; break;
     case TOK_NO_REFLECTION: (*op)->flags |= OBJ_NO_REFLECTION; break;
+    case TOK_NO_RADIOSITY: (*op)->flags |= OBJ_NO_RADIOSITY; break;
     case TOK_DOUBLE_ILLUMINATE: (*op)->flags |= OBJ_DOUBLE_ILLUMINATE; break;
     case TOK_INVERSE: o->flags ^= OBJ_INVERSE; break;
     case TOK_HOLLOW:

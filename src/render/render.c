@@ -25,7 +25,10 @@ enum { M1_HAVE_GRID = 1, M1_DONE = 2 };
  * Render_Block_Size); method 1's decisions are made within a block. */
 #define RENDER_BLOCK 32
 
-typedef enum PassKind { PASS_PLAIN, PASS_CENTRES, PASS_BLOCKS, PASS_CORNERS, PASS_METHOD2 } PassKind;
+typedef enum PassKind {
+    PASS_PLAIN, PASS_CENTRES, PASS_BLOCKS, PASS_CORNERS, PASS_METHOD2,
+    PASS_RAD_PRETRACE /* radiosity: one mosaic row of camera rays, colours dropped */
+} PassKind;
 
 typedef struct Pass {
     const RenderCtx *ctx;
@@ -38,12 +41,14 @@ typedef struct Pass {
     Sample *grid;              /* method 1: supersampled values (w-strided) */
     unsigned char *flags;      /* method 1: M1_* bits */
     int bw;                    /* method 1: blocks per block row */
+    double rad_step;           /* radiosity pretrace: mosaic step in pixels */
     /* Progress report (stderr), written by the caller's thread only. */
     bool progress;
     int pass_no, n_passes;
     atomic_int done;              /* jobs finished */
     atomic_ullong rays;           /* rays traced so far in all passes */
     double t_start, next_report;  /* render start; next report time */
+    atomic_bool nomem;            /* a job ran out of memory (radiosity) */
 } Pass;
 
 /* One per thread.  Aligned to a cache line (64 bytes on x86-64 and most
@@ -105,7 +110,26 @@ static void pass_job(Pass *p, RenderCounters *cnt, int j)
     case PASS_METHOD2:
         sample_row_method2(c, cnt, y, p->x0, p->x1, p->samples, p->rgba);
         break;
+    case PASS_RAD_PRETRACE: {
+        double py = p->y0 + (j + 0.5) * p->rad_step;
+        for (double px = p->x0 + 0.5 * p->rad_step; px < p->x1; px += p->rad_step)
+            (void)render_sample_at(c, cnt, px, py);
+        break;
     }
+    }
+}
+
+/* Job j with radiosity's per-job bookkeeping around it (radiosity.h). */
+static void pass_job_rad(Pass *p, RenderCounters *cnt, int j)
+{
+    if (!p->ctx->rad) {
+        pass_job(p, cnt, j);
+        return;
+    }
+    radiosity_job_begin(cnt->rad);
+    pass_job(p, cnt, j);
+    if (!radiosity_job_end(p->ctx->rad, cnt->rad, j))
+        atomic_store(&p->nomem, true);
 }
 
 static void *worker_main(void *arg)
@@ -116,7 +140,7 @@ static void *worker_main(void *arg)
         int j = atomic_fetch_add(&p->next, 1);
         if (j >= p->jobs)
             break;
-        pass_job(p, &wk->cnt, j);
+        pass_job_rad(p, &wk->cnt, j);
         if (p->progress) {
             atomic_fetch_add(&p->done, 1);
             atomic_fetch_add(&p->rays, wk->cnt.rays - wk->rays_reported);
@@ -299,6 +323,25 @@ static void camera_media(RenderCtx *c)
     }
 }
 
+/* Most pretrace passes (pretrace_start / pretrace_end is at most 1 / the
+ * smallest step, so this covers images up to 2^30 pixels wide). */
+#define RENDER_RAD_MAX_PRETRACE 32
+
+/* The radiosity cache and each worker's job list. */
+static int radiosity_setup(RenderCtx *ctx, Worker *wk, int nt, PtError *err)
+{
+    bool nomem;
+    ctx->rad = radiosity_new(ctx->scene, &nomem);
+    if (!ctx->rad)
+        return nomem ? fail(err, PT_ERR_NOMEM, "out of memory") : PT_OK;
+    for (int i = 0; i < nt; i++) {
+        wk[i].cnt.rad = radiosity_local_new();
+        if (!wk[i].cnt.rad)
+            return fail(err, PT_ERR_NOMEM, "out of memory");
+    }
+    return PT_OK;
+}
+
 static double now_seconds(void)
 {
     struct timespec ts;
@@ -352,7 +395,35 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
     p.n_passes = opt->antialias ? 2 : 1;
     p.t_start = t1;
     p.next_report = t1 + RENDER_PROGRESS_PERIOD;
-    if (!opt->antialias) {
+    double rad_steps[RENDER_RAD_MAX_PRETRACE];
+    int n_rad = 0;
+    if (s->globals.radiosity) {
+        rc = radiosity_setup(&ctx, wk, nt, err);
+        if (rc == PT_OK)
+            n_rad = radiosity_pretrace_steps(s->globals.radiosity, x1 - x0, rad_steps,
+                                             RENDER_RAD_MAX_PRETRACE);
+        p.n_passes += n_rad;
+    }
+    /* Radiosity's pretrace: mosaic passes filling the cache (radiosity.c). */
+    for (int k = 0; rc == PT_OK && k < n_rad; k++) {
+        p.kind = PASS_RAD_PRETRACE;
+        p.rad_step = rad_steps[k];
+        p.jobs = (int)ceil((y1 - y0) / rad_steps[k] - 0.5);
+        if (p.jobs < 1)
+            p.jobs = 1;
+        if (!radiosity_pass_begin(ctx.rad, p.jobs, true))
+            rc = fail(err, PT_ERR_NOMEM, "out of memory");
+        else
+            run_pass(&p, wk, nt);
+        if (rc == PT_OK && (atomic_load(&p.nomem) || !radiosity_pass_end(ctx.rad)))
+            rc = fail(err, PT_ERR_NOMEM, "out of memory");
+    }
+    if (ctx.rad)
+        (void)radiosity_pass_begin(ctx.rad, 0, false);
+    p.jobs = y1 - y0;
+    if (rc != PT_OK) {
+        /* nothing more to render */
+    } else if (!opt->antialias) {
         p.kind = PASS_PLAIN;
         run_pass(&p, wk, nt);
     } else if (opt->aa_method == 2) {
@@ -411,6 +482,13 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         stats->prepare_seconds = t1 - t0;
         stats->trace_seconds = t2 - t1;
     }
+    if (rc == PT_OK && atomic_load(&p.nomem))
+        rc = fail(err, PT_ERR_NOMEM, "out of memory");
+    if (stats)
+        stats->radiosity_values = (unsigned long long)radiosity_count(ctx.rad);
+    for (int i = 0; ctx.rad && i < nt; i++)
+        radiosity_local_free(wk[i].cnt.rad);
+    radiosity_free(ctx.rad);
     bvh_free(&ctx.bvh);
     free_workers(wk);
     return rc;

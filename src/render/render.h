@@ -7,6 +7,7 @@
 #include "povtrace.h"
 #include "scene/scene.h"
 #include "accel/bvh.h"
+#include "render/radiosity.h"
 
 /* Relative start of every secondary ray (reflected, refracted, shadow):
  * hits closer than RENDER_TMIN_REL * (max |coordinate| of the origin + the
@@ -35,6 +36,10 @@ typedef struct RenderCounters {
     unsigned long long rays, shadow_rays, samples, shadow_cache_hits;
     BvhCounts bvh; /* intersection tests, by kind, and box tests */
     const Object *shadow_last[RENDER_SHADOW_CACHE];
+    /* Radiosity (NULL without): the values this thread's current job took,
+     * and the bounce the ray being shaded belongs to (0: camera path). */
+    RadLocal *rad;
+    int rad_depth;
 } RenderCounters;
 
 /* The interiors a ray is travelling in, the current one last. */
@@ -52,6 +57,7 @@ typedef struct RenderCtx {
     Bvh bvh;                  /* over scene->objects, built by pt_render */
     bool fog_off;             /* the camera is inside a non-hollow object: POV-Ray
                                  then shows no fog (measured) */
+    RadCache *rad;            /* radiosity's irradiance cache; NULL: none */
 } RenderCtx;
 
 /* A sample: linear rgb and alpha. */

@@ -68,14 +68,22 @@ static bool media_cross(MediumStack *m, const Interior *in)
 /* Local illumination at a point: ambient/diffuse part (scaled later by the
  * opacity) and highlight part, separately. */
 static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish *fn, Colour pc,
-                        Vec3 p, Vec3 n, Vec3 d, double tmin, Rgb *diff_out, Rgb *high_out)
+                        Vec3 p, Vec3 n, Vec3 d, double tmin, int level, Rgb *diff_out,
+                        Rgb *high_out)
 {
     const Scene *s = ctx->scene;
     Rgb prgb = colour_rgb(pc);
     /* (ambient * ambient_light + emission) * pigment (measured: emission .4 on
-     * rgb .5 gives .2; ambient_light scales only ambient). */
-    Rgb diff = rgb_mul(rgb_add(rgb_mul(fn->ambient, s->globals.ambient_light), fn->emission),
-                       prgb);
+     * rgb .5 gives .2; ambient_light scales only ambient).  With radiosity
+     * the ambient term is diffuse * the light gathered (radiosity.c). */
+    Rgb amb;
+    if (s->globals.radiosity)
+        amb = fn->diffuse != 0.0
+                  ? rgb_scale(radiosity_irradiance(ctx, cnt, p, n, tmin, level), fn->diffuse)
+                  : rgb(0, 0, 0);
+    else
+        amb = rgb_mul(fn->ambient, s->globals.ambient_light);
+    Rgb diff = rgb_mul(rgb_add(amb, fn->emission), prgb);
     Rgb high = rgb(0, 0, 0);
     bool want_high = fn->phong > 0.0 || fn->specular > 0.0;
     for (int i = 0; i < s->n_lights; i++) {
@@ -189,7 +197,7 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
                                                : 1.0 - pc.f - pc.t;
 
     Rgb diff, high;
-    shade_local(ctx, cnt, fn, pc, p, n, r->d, tnext, &diff, &high);
+    shade_local(ctx, cnt, fn, pc, p, n, r->d, tnext, level, &diff, &high);
     Rgb col = rgb_add(rgb_scale(diff, opacity), high);
 
     int mtl = s->globals.max_trace_level;

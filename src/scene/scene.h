@@ -224,7 +224,8 @@ enum {
     OBJ_HOLLOW = 1u << 2,
     OBJ_NO_IMAGE = 1u << 3,
     OBJ_NO_REFLECTION = 1u << 4,
-    OBJ_DOUBLE_ILLUMINATE = 1u << 5
+    OBJ_DOUBLE_ILLUMINATE = 1u << 5,
+    OBJ_NO_RADIOSITY = 1u << 6 /* invisible to radiosity sample rays */
 };
 
 /* Common header of every object; kinds embed it first.  40 bytes on LP64:
@@ -332,6 +333,25 @@ typedef struct Camera {
     Vec3 location, direction, up, right;
 } Camera;
 
+/* global_settings { radiosity { } }: POV-Ray 3.7's diffuse interreflection
+ * (manual 3.4.4.3; src/render/radiosity.c says how each item is used).
+ * The parser fills the manual's defaults, then the items given. */
+typedef struct Radiosity {
+    int count;            /* sample rays per new value; default 35 */
+    int count_pool;       /* directions drawn from (count's 2nd value); = count */
+    int nearest_count;    /* values a pretrace lookup needs; default 5, max 20 */
+    int recursion_limit;  /* bounces; default 2, max 20 */
+    double error_bound;   /* default 1.8 */
+    double low_error_factor; /* pretrace error_bound factor; default 0.5 */
+    double gray_threshold;   /* default 0 */
+    double minimum_reuse, maximum_reuse; /* fractions of the eye distance; .015, .2 */
+    double brightness;    /* default 1 */
+    double adc_bailout;   /* default 0.01 */
+    double pretrace_start, pretrace_end; /* mosaic steps, fractions of the width; .08, .04 */
+    double max_sample;    /* <= 0: no limit (default) */
+    bool always_sample, normal, media, subsurface; /* default off */
+} Radiosity;
+
 typedef struct Globals {
     double assumed_gamma;  /* 0 = not given */
     int max_trace_level;   /* default 5 */
@@ -344,6 +364,7 @@ typedef struct Globals {
      * (the last #version, else +MV, else the 3.62 POV-Ray 3.7 assumes of a
      * file without #version) rounds below 3.70 (measured, see trace.c). */
     bool legacy_opacity;
+    const Radiosity *radiosity; /* NULL: no radiosity (ambient as given) */
 } Globals;
 
 /* sky_sphere: rays that miss every object see these pigments, evaluated

@@ -42,6 +42,8 @@ CONFORMANCE_SCENES = \
 	scenes/pattern_shapes.pov \
 	scenes/phong.pov \
 	scenes/quadric.pov \
+	scenes/radiosity_room.pov \
+	scenes/radiosity_sky.pov \
 	scenes/reflection.pov \
 	scenes/scale_1e-4.pov \
 	scenes/scale_1e6.pov \

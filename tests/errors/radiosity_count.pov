@@ -1,0 +1,2 @@
+global_settings { radiosity {
+  count 0 } }

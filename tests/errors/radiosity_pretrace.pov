@@ -1,0 +1,1 @@
+global_settings { radiosity { pretrace_end 1.5 } }
