@@ -21,6 +21,7 @@ CSG_SCENES = \
 	scenes/csg_difference.pov \
 	scenes/csg_inverse.pov \
 	scenes/csg_clipped_by.pov \
+	scenes/csg_child_flags.pov \
 	scenes/csg_merge.pov \
 	scenes/csg_nested.pov
 TESTS += $(CSG_SCENES)

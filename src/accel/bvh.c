@@ -111,6 +111,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     Nearest s = {.r = r, .tmin = tmin, .best = tmax, .skip = skip_flags, .out = out,
                  .counts = counts};
     hitlist_init(&s.hl, buf, 16);
+    s.hl.skip = skip_flags;
     for (int i = 0; i < b->n_unbounded; i++)
         near_try(&s, b->unbounded[i], b->unb_order[i]);
     RayBox p = raybox_pre(r->o, r->d);

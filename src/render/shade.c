@@ -98,9 +98,6 @@ static bool feeler_visit(void *vf, const Object *o)
     f->hl.n = 0;
     bvh_count(f->counts, o, object_intersect(o, f->r, f->tmin, f->tmax, &f->hl));
     for (int k = 0; k < f->hl.n; k++) {
-        /* A CSG's hit carries its leaf, which may be no_shadow itself. */
-        if (f->hl.hits[k].obj->flags & OBJ_NO_SHADOW)
-            continue;
         Vec3 q = v3_madd(f->r->o, f->r->d, f->hl.hits[k].t);
         SurfaceTex st[OBJ_HIT_TEXTURES];
         int ns = render_hit_surface(&f->hl.hits[k], q, st);
@@ -142,6 +139,7 @@ Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light 
     Feeler f = {.r = &r, .tmin = tmin, .tmax = isfinite(dist) ? dist : DBL_MAX, .lc = lc,
                 .counts = &cnt->bvh};
     hitlist_init(&f.hl, buf, 16);
+    f.hl.skip = OBJ_NO_SHADOW; /* union/merge children with no_shadow (csg.c) */
     ptrdiff_t li = l - ctx->scene->lights;
     if (li >= 0 && li < RENDER_SHADOW_CACHE) {
         /* An opaque crossing of the cached blocker settles it: the product

@@ -30,6 +30,7 @@ void hitlist_init(HitList *l, Hit *buf, int cap)
     l->n = 0;
     l->cap = cap;
     l->heap = false;
+    l->skip = 0;
 }
 
 bool hitlist_push(HitList *l, Hit h)

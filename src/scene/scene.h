@@ -40,11 +40,15 @@ typedef struct Hit {
     double u, v;
 } Hit;
 
-/* A growable list of hits; starts on the caller's stack buffer. */
+/* A growable list of hits; starts on the caller's stack buffer.  `skip`
+ * holds the ray's visibility flags (OBJ_NO_IMAGE, OBJ_NO_REFLECTION,
+ * OBJ_NO_SHADOW): union and merge leave out children that carry one, as
+ * POV-Ray 3.7 does (0 after hitlist_init). */
 typedef struct HitList {
     Hit *hits;
     int n, cap;
     bool heap; /* hits was malloc'd by hitlist_push */
+    unsigned skip;
 } HitList;
 
 void hitlist_init(HitList *l, Hit *buf, int cap);

@@ -132,8 +132,9 @@ static bool in_child(const Csg *n, int j, Probe *q)
            object_inside(c, v3_madd(q->p, q->n, -delta));
 }
 
-/* Keep-rule for a hit of child `i` (see the top of the file). */
-static bool csg_keep(const Csg *c, int i, Probe *q)
+/* Keep-rule for a hit of child `i` (see the top of the file); a merge's
+ * children with a flag in `hide` are not there for this ray. */
+static bool csg_keep(const Csg *c, int i, Probe *q, unsigned hide)
 {
     switch (c->kind) {
     case CSG_UNION:
@@ -153,7 +154,7 @@ static bool csg_keep(const Csg *c, int i, Probe *q)
         return true;
     case CSG_MERGE:
         for (int j = 0; j < c->n; j++)
-            if (j != i && in_child(c, j, q))
+            if (j != i && !(c->children[j]->flags & hide) && in_child(c, j, q))
                 return false;
         return true;
     case CSG_CLIP:
@@ -199,8 +200,20 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
     if (c->kind == CSG_BOUND && !ray_in_bounds(c, r, tmin, tmax))
         return 0;
     RayBox sr = raybox_pre(r->o, r->d);
+    /* A union or merge leaves out the children hidden from this kind of
+     * ray, as if they were not there (measured on POV-Ray 3.7: a union or
+     * merge of two spheres, one no_image, shows only the other whole to the
+     * camera; one no_shadow casts no shadow).  Intersection and difference
+     * ignore their children's flags (measured: identical pictures with and
+     * without no_image/no_shadow on a child); only the node's own count.
+     * Not matched: a merge child with no_shadow (1.3 % of pixels off in
+     * scenes/csg_child_flags' variant; leaving the child in the inside
+     * test, or testing the leaf of each crossing, is no closer). */
+    unsigned hide = (c->kind == CSG_UNION || c->kind == CSG_MERGE) ? out->skip : 0;
     for (int i = 0; i < last; i++) {
         const Object *ch = c->children[i];
+        if (ch->flags & hide)
+            continue;
         if (!ray_meets_box(&c->boxes[i], &sr, tmin, tmax))
             continue;
         int start = out->n;
@@ -210,7 +223,7 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
             Hit h = out->hits[k];
             Probe q = {.p = v3_madd(r->o, r->d, h.t), .h = &h};
             q.scale = inf_norm(q.p) + fabs(h.t) * inf_norm(r->d);
-            if (csg_keep(c, i, &q))
+            if (csg_keep(c, i, &q, hide))
                 out->hits[w++] = h;
         }
         out->n = w;
@@ -257,8 +270,9 @@ static Vec3 csg_normal(const Object *o, Vec3 p, const Hit *h)
 
 /* Contract: POV-Ray's post-processing of compound objects, run once per
  * render by object_prepare() on the root, top-down:
- *  - a child without a texture (or interior) takes the node's, and
- *    no_shadow is inherited (the shadow feeler tests each hit's leaf).
+ *  - a child without a texture (or interior) takes the node's (the
+ *    visibility flags are not inherited: csg_intersect hides flagged
+ *    children of a union or merge, and the BVH the flagged root).
  *    POV-Ray does this when the finished top-level object enters the
  *    scene, not when a CSG is declared, so `object { Declared pigment
  *    { ... } }` still reaches the untextured children (measured); doing it
@@ -274,7 +288,6 @@ static void csg_prepare(Object *o)
             ch->texture = o->texture;
         if (!ch->interior)
             ch->interior = o->interior;
-        ch->flags |= o->flags & (unsigned)OBJ_NO_SHADOW;
         object_prepare(ch);
         c->boxes[i] = object_world_box(ch);
     }

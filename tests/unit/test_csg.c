@@ -50,11 +50,65 @@ static Object *csg2(Arena *a, CsgKind k, Object *x, Object *y)
     return csg_new(a, k, kids, 2);
 }
 
+/* The hits of o along the x axis from x = -5 for a ray that skips the
+ * visibility flags `skip`, sorted by t, into ts (at most 8); how many. */
+static int skip_hits(Object *o, unsigned skip, double ts[8])
+{
+    object_prepare(o);
+    Hit buf[8];
+    HitList hl;
+    hitlist_init(&hl, buf, 8);
+    hl.skip = skip;
+    Ray r = {v3(-5, 0, 0), v3(1, 0, 0)};
+    object_intersect(o, &r, 0, 1e30, &hl);
+    int n = hl.n < 8 ? hl.n : 8;
+    for (int i = 0; i < n; i++)
+        ts[i] = hl.hits[i].t;
+    hitlist_free(&hl);
+    for (int i = 1; i < n; i++) /* insertion sort */
+        for (int j = i; j > 0 && ts[j] < ts[j - 1]; j--) {
+            double t = ts[j];
+            ts[j] = ts[j - 1];
+            ts[j - 1] = t;
+        }
+    return n;
+}
+
+/* A ray's visibility flags in the hit list: a union or merge leaves out a
+ * child flagged for that ray, whole (a merge keeps the other child's
+ * surface inside it), other rays still see it; intersection and difference
+ * ignore children's flags. */
+static void test_hidden_children(Arena *ar)
+{
+    double t[8];
+    Object *A = sphere_new(ar, v3(-0.5, 0, 0), 1), *B = sphere_new(ar, v3(0.5, 0, 0), 1);
+    A->flags |= OBJ_NO_IMAGE;
+    /* union, camera ray: B's 4.5 and 6.5 only; a shadow ray: all four. */
+    Object *u = csg2(ar, CSG_UNION, A, B);
+    check(skip_hits(u, OBJ_NO_IMAGE, t) == 2 && near(t[0], 4.5) && near(t[1], 6.5),
+          "union hides its no_image child from camera rays");
+    check(skip_hits(u, OBJ_NO_SHADOW, t) == 4, "union shows its no_image child to shadow rays");
+    /* merge: B whole (4.5 is inside A but A is not there for this ray). */
+    Object *m = csg2(ar, CSG_MERGE, A, B);
+    check(skip_hits(m, OBJ_NO_IMAGE, t) == 2 && near(t[0], 4.5) && near(t[1], 6.5),
+          "merge hides its no_image child, keeping B's surface inside it");
+    check(skip_hits(m, OBJ_NO_REFLECTION, t) == 2 && near(t[0], 3.5) && near(t[1], 6.5),
+          "merge of a no_image child as usual for reflected rays");
+    /* intersection and difference: the flag changes nothing. */
+    Object *in = csg2(ar, CSG_INTERSECTION, A, B);
+    check(skip_hits(in, OBJ_NO_IMAGE, t) == 2 && near(t[0], 4.5) && near(t[1], 5.5),
+          "intersection ignores its child's no_image");
+    Object *d = csg2(ar, CSG_DIFFERENCE, A, B);
+    check(skip_hits(d, OBJ_NO_IMAGE, t) == 2 && near(t[0], 3.5) && near(t[1], 4.5),
+          "difference ignores its child's no_image");
+}
+
 int main(void)
 {
     Arena ar;
     arena_init(&ar);
     Object *A = sphere_new(&ar, v3(-0.5, 0, 0), 1), *B = sphere_new(&ar, v3(0.5, 0, 0), 1);
+    test_hidden_children(&ar);
 
     /* union: all four surfaces. */
     Object *u = csg2(&ar, CSG_UNION, A, B);
