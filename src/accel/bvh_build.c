@@ -43,14 +43,19 @@
 #define BVH_PARALLEL_MIN 20000
 
 /* A reference to one object during the build: its box (lo xyz, hi xyz,
- * float, rounded outward) and its bounded index.  The records themselves
- * are partitioned, so every pass reads memory in order (an index array
- * into a box array made the build 2x slower on 10^6 spheres: cache misses). */
+ * float, rounded outward) and its scene index, whose top bit (REF_COSTLY)
+ * marks an object that is not a sphere, so it gets a leaf of its own.
+ * The records themselves are partitioned, so every pass reads memory in
+ * order (an index array into a box array made the build 2x slower on 10^6
+ * spheres: cache misses).  28 bytes: the array is live at the peak of a
+ * million-sphere render (with the scene and the nodes), so the flag
+ * shares the index's word instead of taking 4 bytes of its own. */
 typedef struct PrimRef {
     float b[6];
-    uint32_t idx;
-    uint32_t costly; /* 1: not a sphere, so it gets a leaf of its own */
+    uint32_t idx; /* scene index | REF_COSTLY */
 } PrimRef;
+#define REF_COSTLY 0x80000000u /* scene indices are ints: below 2^31 */
+#define REF_INDEX(r) ((r).idx & ~REF_COSTLY)
 
 typedef struct Build {
     BvhNode *nodes;
@@ -230,7 +235,7 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
     bool costly = false;
     if (n <= BVH_MAX_LEAF)
         for (uint32_t i = lo; i < hi && !costly; i++)
-            costly = bd->ref[i].costly != 0;
+            costly = (bd->ref[i].idx & REF_COSTLY) != 0;
     if (n <= BVH_TRIVIAL_LEAF && !(costly && n > 1))
         return;
     int nbins = n < 4 * (BVH_BINS - 4) ? 4 + (int)n / 4 : BVH_BINS;
@@ -317,7 +322,6 @@ static void ref_set(PrimRef *r, const BBox *w, uint32_t idx)
     f[4] = round_up(w->hi.y);
     f[5] = round_up(w->hi.z);
     r->idx = idx;
-    r->costly = 0;
 }
 
 /* The list form: the scene's array as it is, with each object's world box
@@ -355,7 +359,9 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
         BBox w = object_world_box(objs[i]);
         if (box_usable(&w)) {
             ref_set(&bd.ref[nb], &w, (uint32_t)i);
-            bd.ref[nb++].costly = objs[i]->cls != &sphere_class;
+            if (objs[i]->cls != &sphere_class)
+                bd.ref[nb].idx |= REF_COSTLY;
+            nb++;
         }
         else
             bd.ref[n - 1 - nu++].idx = (uint32_t)i;
@@ -394,7 +400,7 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
      * overlap entries already read), which then shrinks to them. */
     unsigned char *raw = (unsigned char *)bd.ref;
     for (int i = 0; i < nb; i++) {
-        uint32_t idx = bd.ref[i].idx;
+        uint32_t idx = REF_INDEX(bd.ref[i]);
         memcpy(raw + (size_t)i * sizeof idx, &idx, sizeof idx);
     }
     b->order = pt_realloc(bd.ref, (size_t)nb * sizeof *b->order);

@@ -474,13 +474,15 @@ static void apply_defaults(Parser *P, Object *o)
         o->texture = P->def_texture;
         return;
     }
-    if (o->texture->pigment == &pigment_default || o->texture->finish == &finish_default) {
+    /* (P->def_texture is in the general form; a compact texture has its
+     * own pigment, and may still have the default finish.) */
+    if (o->texture->pigment == &pigment_default || texture_finish(o->texture) == &finish_default) {
         Texture *t = lang_alloc(P, sizeof *t);
         *t = *o->texture;
         if (t->pigment == &pigment_default)
             t->pigment = P->def_texture->pigment;
-        if (t->finish == &finish_default)
-            t->finish = P->def_texture->finish;
+        if (texture_finish(t) == &finish_default)
+            tex_set_finish(P, t, texture_finish(P->def_texture));
         o->texture = t;
     }
 }
@@ -494,11 +496,13 @@ void item_parse_default(Parser *P)
     *t = P->def_texture ? *P->def_texture : texture_default;
     for (;;) {
         if (P->tok.kind == TOK_TEXTURE) {
-            *t = *tex_parse_texture(P);
+            /* Kept general: its pigment is given to objects' textures
+             * that still have the default one (apply_defaults, mesh.c). */
+            *t = tex_general(P, tex_parse_texture(P));
         } else if (P->tok.kind == TOK_PIGMENT) {
             t->pigment = tex_parse_pigment(P);
         } else if (P->tok.kind == TOK_FINISH) {
-            t->finish = tex_parse_finish(P);
+            t->finish = tex_parse_finish(P); /* t is general (above) */
         } else {
             break;
         }

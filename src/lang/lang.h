@@ -15,6 +15,7 @@
 #include <setjmp.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "povtrace.h"
 #include "lang/keywords.h"
@@ -243,6 +244,10 @@ typedef struct Parser {
     size_t chunk_left, chunk_size; /* ... its free bytes, its size */
     struct LangFile *fh;       /* #fopen handles (dirio.c) */
     const Texture *def_texture; /* #default, NULL: the built-in one */
+    const Pigment **marks;     /* compact.c: compact-texture markers by finish ... */
+    size_t nmarks, capmarks;   /* ... (hash table in the parse arena) */
+    const Pigment *last_mark;  /* ... the one returned last */
+    Finish *last_finish;       /* the finish stored last (shared when repeated) */
     bool have_pending;         /* expr: the next primary is `pending` ... */
     Num pending;               /* ... (an array element already parsed) */
 } Parser;
@@ -430,8 +435,27 @@ Transform xform_parse_body(Parser *P);
 /* ---- texture.c ---------------------------------------------------------------- */
 
 Pigment *tex_parse_pigment(Parser *P);   /* at 'pigment' */
+/* The same, left in the full-size working pigment *work (nothing of the
+ * pigment itself is stored; sub-pigments and maps are). */
+void tex_parse_pigment_into(Parser *P, Pigment *work);
+/* Can pigment p be a compact texture's colour (solid, no filter/transmit)? */
+bool tex_pigment_is_rgb(const Pigment *p);
 Finish *tex_parse_finish(Parser *P);     /* at 'finish' */
 Texture *tex_parse_texture(Parser *P);   /* at 'texture' */
+
+/* ---- compact.c: compact textures (scene.h, Texture) ------------------------- */
+
+/* The compact texture of colour c (filter and transmit 0) with finish f. */
+Texture tex_compact(Parser *P, const Finish *f, Colour c);
+/* The marker compact textures with finish f point to (one per finish). */
+const Pigment *tex_rgb_marker(Parser *P, const Finish *f);
+/* Give texture t (either form) finish f. */
+void tex_set_finish(Parser *P, Texture *t, const Finish *f);
+/* Texture t in the general form (a compact one gets a solid pigment of
+ * its colour, in the scene arena). */
+Texture tex_general(Parser *P, const Texture *t);
+/* Store a parsed finish, sharing the last one stored when identical. */
+Finish *tex_store_finish(Parser *P, const Finish *w);
 Interior *tex_parse_interior(Parser *P); /* at 'interior' */
 /* A copy of p (and its sub-pigments' headers) in the scene arena. */
 Pigment *tex_copy_pigment(Parser *P, const Pigment *p);

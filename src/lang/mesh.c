@@ -80,14 +80,14 @@ typedef struct TexGrow {
 static const Texture *tex_defaults(Parser *P, const Texture *t)
 {
     const Texture *d = P->def_texture;
-    if (!d || (t->pigment != &pigment_default && t->finish != &finish_default))
+    if (!d || (t->pigment != &pigment_default && texture_finish(t) != &finish_default))
         return t;
     Texture *n = lang_alloc(P, sizeof *n);
     *n = *t;
     if (n->pigment == &pigment_default)
-        n->pigment = d->pigment;
-    if (n->finish == &finish_default)
-        n->finish = d->finish;
+        n->pigment = d->pigment; /* n is general, as d is (items.c) */
+    if (texture_finish(n) == &finish_default)
+        tex_set_finish(P, n, texture_finish(d));
     return n;
 }
 

@@ -36,18 +36,35 @@ static Object *checked(Parser *P, Object *o)
     return o;
 }
 
-/* The object's texture, ready for one part of it to be replaced: a fresh
- * copy with any transform folded into its pigment. */
+/* The object's texture, ready for its finish to be replaced: a fresh
+ * copy (compact if it was) with any transform folded into its pigment. */
 static Texture *own_texture(Parser *P, Object *o)
 {
     Texture *t = lang_alloc(P, sizeof *t);
     *t = o->texture ? *o->texture : texture_default;
-    if (t->trans) {
+    if (texture_trans(t)) {
         t->pigment = tex_transform_pigment(P, t->pigment, t->trans);
         t->trans = NULL;
     }
     o->texture = t;
     return t;
+}
+
+/* PIGMENT as an object modifier: the object gets a fresh texture with the
+ * new pigment (not moved by the transforms given so far, which are folded
+ * into the old one, now dropped) and its finish; compact when the pigment
+ * is a solid rgb colour. */
+static void set_pigment(Parser *P, Object *o)
+{
+    Pigment w;
+    tex_parse_pigment_into(P, &w);
+    const Finish *f = texture_finish(o->texture ? o->texture : &texture_default);
+    Texture *t = lang_alloc(P, sizeof *t);
+    if (tex_pigment_is_rgb(&w))
+        *t = tex_compact(P, f, w.colour);
+    else
+        *t = (Texture){.pigment = tex_copy_pigment(P, &w), .finish = f};
+    o->texture = t;
 }
 
 /* MODIFIER = PIGMENT | FINISH | TEXTURE | INTERIOR | TRANSFORM_ITEM
@@ -62,14 +79,10 @@ static bool parse_modifier(Parser *P, Object **op)
     if (shape_parse_modifier(P, op))
         return true;
     switch (P->tok.kind) {
-    case TOK_PIGMENT: {
-        Pigment *p = tex_parse_pigment(P);
-        own_texture(P, o)->pigment = p;
-        return true;
-    }
+    case TOK_PIGMENT: set_pigment(P, o); return true;
     case TOK_FINISH: {
         Finish *f = tex_parse_finish(P);
-        own_texture(P, o)->finish = f;
+        tex_set_finish(P, own_texture(P, o), f);
         return true;
     }
     case TOK_TEXTURE: o->texture = tex_parse_texture(P); return true;

@@ -93,10 +93,8 @@ static Pigment *list_entry(Parser *P)
  * PIGMENT_MODIFIER = TRANSFORM_ITEM | COLOUR_MAP | PIGMENT_MAP | 'frequency' F | 'phase' F
  *         | 'ramp_wave' | 'triangle_wave' | 'sine_wave' | 'turbulence' VECTOR
  *         | 'octaves' F | 'omega' F | 'lambda' F */
-Pigment *tex_parse_pigment_body(Parser *P, const char *block)
+static void pigment_body(Parser *P, const char *block, Pigment *p)
 {
-    /* Built in a full-size working copy, stored at its kind's size. */
-    Pigment work, *p = &work;
     const Value *id = ident_of_kind(P, VAL_PIGMENT);
     if (id) {
         pigment_load(p, id->p.pig);
@@ -134,20 +132,38 @@ Pigment *tex_parse_pigment_body(Parser *P, const char *block)
         else
             unexpected(P, block);
     }
-    return tex_copy_pigment(P, p);
+}
+
+Pigment *tex_parse_pigment_body(Parser *P, const char *block)
+{
+    /* Built in a full-size working copy, stored at its kind's size. */
+    Pigment work;
+    pigment_body(P, block, &work);
+    return tex_copy_pigment(P, &work);
 }
 
 /* PIGMENT = 'pigment' '{' PIGMENT_BODY '}' */
-Pigment *tex_parse_pigment(Parser *P)
+void tex_parse_pigment_into(Parser *P, Pigment *work)
 {
     lang_expect(P, TOK_PIGMENT);
     Token open = P->tok;
     lang_expect(P, '{');
     lang_enter(P);
-    Pigment *p = tex_parse_pigment_body(P, "pigment");
+    pigment_body(P, "pigment", work);
     lang_expect_close(P, '}', "pigment", &open);
     lang_leave(P);
-    return p;
+}
+
+Pigment *tex_parse_pigment(Parser *P)
+{
+    Pigment work;
+    tex_parse_pigment_into(P, &work);
+    return tex_copy_pigment(P, &work);
+}
+
+bool tex_pigment_is_rgb(const Pigment *p)
+{
+    return p->kind == PIG_SOLID && p->colour.f == 0.0 && p->colour.t == 0.0;
 }
 
 /* REFLECTION = 'reflection' ( COLOUR | '{' COLOUR [ [','] COLOUR ]
@@ -188,14 +204,13 @@ Finish *tex_parse_finish(Parser *P)
     lang_expect(P, TOK_FINISH);
     Token open = P->tok;
     lang_expect(P, '{');
-    Finish *f = lang_alloc(P, sizeof *f);
+    /* Built in a working copy whose every byte is defined (padding too),
+     * for tex_store_finish's comparison. */
+    Finish work, *f = &work;
     const Value *id = ident_of_kind(P, VAL_FINISH);
-    if (id) {
-        *f = *id->p.fin;
+    memcpy(f, id ? id->p.fin : &finish_default, sizeof *f);
+    if (id)
         lang_advance(P);
-    } else {
-        *f = finish_default;
-    }
     for (;;) {
         int k = P->tok.kind;
         if (k == '}')
@@ -228,14 +243,14 @@ Finish *tex_parse_finish(Parser *P)
         }
     }
     lang_expect_close(P, '}', "finish", &open);
-    return f;
+    return tex_store_finish(P, f);
 }
 
 /* Fold the texture's own transform into its pigment (so a pigment set
- * later is not moved by it). */
+ * later is not moved by it).  A compact texture has none. */
 static void bake(Parser *P, Texture *t)
 {
-    if (t->trans) {
+    if (texture_trans(t)) {
         t->pigment = tex_transform_pigment(P, t->pigment, t->trans);
         t->trans = NULL;
     }
@@ -259,13 +274,23 @@ Texture *tex_parse_texture(Parser *P)
     bake(P, t);
     for (;;) {
         Transform x;
-        if (P->tok.kind == TOK_PIGMENT)
-            t->pigment = tex_parse_pigment(P);
-        else if (P->tok.kind == TOK_FINISH)
-            t->finish = tex_parse_finish(P);
-        else if (xform_parse_item(P, &x))
-            t->pigment = tex_transform_pigment(P, t->pigment, &x);
-        else if (P->tok.kind == '}')
+        if (P->tok.kind == TOK_PIGMENT) {
+            /* A solid rgb pigment makes the texture compact (no Pigment
+             * record); any other one makes it general. */
+            Pigment w;
+            tex_parse_pigment_into(P, &w);
+            const Finish *f = texture_finish(t);
+            if (tex_pigment_is_rgb(&w))
+                *t = tex_compact(P, f, w.colour);
+            else
+                *t = (Texture){.pigment = tex_copy_pigment(P, &w), .finish = f};
+        } else if (P->tok.kind == TOK_FINISH) {
+            tex_set_finish(P, t, tex_parse_finish(P));
+        } else if (xform_parse_item(P, &x)) {
+            /* (a compact texture's solid colour is the same everywhere) */
+            if (!texture_is_rgb(t))
+                t->pigment = tex_transform_pigment(P, t->pigment, &x);
+        } else if (P->tok.kind == '}')
             break;
         else
             unexpected(P, "texture");

@@ -9,6 +9,8 @@
 
 Colour render_texture_pigment(const Texture *tx, Vec3 p)
 {
+    if (texture_is_rgb(tx))
+        return colour(tx->rgb.r, tx->rgb.g, tx->rgb.b, 0.0, 0.0);
     const Pigment *pg = tx->pigment ? tx->pigment : &pigment_default;
     if (pg->kind == PIG_SOLID && !pg->trans)
         return pg->colour;

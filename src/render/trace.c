@@ -191,7 +191,7 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
 {
     const Scene *s = ctx->scene;
     *trans = 0.0;
-    const Finish *fn = tx->finish ? tx->finish : &finish_default;
+    const Finish *fn = texture_finish(tx);
     Rgb prgb = colour_rgb(pc);
     double opacity = s->globals.legacy_opacity ? 1.0 - pc.f * rgb_max(prgb) - pc.t
                                                : 1.0 - pc.f - pc.t;
@@ -284,8 +284,8 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
 static bool surface_blendable(const SurfaceTex *st, int n)
 {
     for (int i = 1; i < n; i++) {
-        const Finish *a = st[0].tx->finish ? st[0].tx->finish : &finish_default;
-        const Finish *b = st[i].tx->finish ? st[i].tx->finish : &finish_default;
+        const Finish *a = texture_finish(st[0].tx);
+        const Finish *b = texture_finish(st[i].tx);
         if (a != b && memcmp(a, b, sizeof *a) != 0)
             return false;
         if (st[i].pc.f != st[0].pc.f || st[i].pc.t != st[0].pc.t)

@@ -66,7 +66,8 @@ void object_transform(Arena *a, Object *o, const Transform *t)
     } else {
         o->trans = compose_into(a, o->trans, t);
     }
-    if (o->texture) {
+    /* A compact texture is a solid colour, which no transform changes. */
+    if (o->texture && !texture_is_rgb(o->texture)) {
         Texture *nt = arena_dup(a, o->texture, sizeof *nt);
         if (nt) {
             nt->trans = compose_into(a, nt->trans, t);

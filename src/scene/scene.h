@@ -71,7 +71,8 @@ BBox bbox_transform(const BBox *b, const Transform *t);
 typedef enum PigmentKind {
     PIG_SOLID,   /* colour */
     PIG_CHECKER, /* sub[0], sub[1] alternate on the unit cube lattice */
-    PIG_PATTERN  /* a pattern value in [0,1] looked up in a colour or pigment map */
+    PIG_PATTERN, /* a pattern value in [0,1] looked up in a colour or pigment map */
+    PIG_INLINE_RGB /* not a pigment: the marker of compact textures (Texture) */
 } PigmentKind;
 
 /* The pattern functions of PIG_PATTERN (src/render/pattern.c gives each
@@ -131,6 +132,7 @@ typedef struct Pigment {
     WaveKind wave;
     const BlendMap *map;      /* NULL: the pattern's built-in map */
     Turbulence turb;
+    const struct Finish *rgb_finish; /* PIG_INLINE_RGB: its compact textures' finish */
 } Pigment;
 
 #define PIGMENT_SOLID_BYTES offsetof(Pigment, sub)
@@ -169,10 +171,27 @@ typedef struct Interior {
     int dispersion_samples; /* default 7 */
 } Interior;
 
+/* A texture, in one of two forms (texture_is_rgb() tells which):
+ *  - general: pigment (NULL: pigment_default), finish (NULL: finish_default)
+ *    and trans, applied to pigment lookups (NULL = identity);
+ *  - compact, for the commonest per-object texture, a solid colour without
+ *    filter or transmit (`pigment { rgb V }`, with any finish): the colour
+ *    is `rgb`, and pigment points to a marker (kind PIG_INLINE_RGB, one per
+ *    finish, shared) holding the finish.  No Pigment record, no transform
+ *    (a solid colour is the same everywhere): 32 bytes where the general
+ *    form and its solid pigment take 32 + 56, and a million-sphere loop
+ *    with a colour each holds a million of them.
+ * Read finish and trans only through texture_finish() / texture_trans()
+ * (in the compact form their storage holds the colour). */
 typedef struct Texture {
     const Pigment *pigment;
-    const Finish *finish;
-    const Transform *trans; /* applied to pigment lookups; NULL = identity */
+    union {
+        struct {
+            const struct Finish *finish;
+            const Transform *trans;
+        };      /* general form */
+        Rgb rgb; /* compact form */
+    };
 } Texture;
 
 /* Defaults as POV-Ray 3.7 gives them; shared, never modified. */
@@ -180,6 +199,29 @@ extern const Pigment pigment_default;   /* POV-Ray 3.7: solid black */
 extern const Finish finish_default;
 extern const Interior interior_default;
 extern const Texture texture_default;
+
+static inline bool texture_is_rgb(const Texture *t)
+{
+    return t->pigment && t->pigment->kind == PIG_INLINE_RGB;
+}
+/* A texture's finish (never NULL). */
+static inline const Finish *texture_finish(const Texture *t)
+{
+    const Finish *f = texture_is_rgb(t) ? t->pigment->rgb_finish : t->finish;
+    return f ? f : &finish_default;
+}
+/* A texture's pigment transform (NULL in the compact form). */
+static inline const Transform *texture_trans(const Texture *t)
+{
+    return texture_is_rgb(t) ? NULL : t->trans;
+}
+/* The compact texture of solid colour c whose finish is marker->rgb_finish. */
+static inline Texture texture_rgb(const Pigment *marker, Rgb c)
+{
+    Texture t = {.pigment = marker};
+    t.rgb = c;
+    return t;
+}
 
 /* ---- objects ------------------------------------------------------------ */
 
