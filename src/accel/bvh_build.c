@@ -13,6 +13,8 @@
 #include <pthread.h>
 #include <stdatomic.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "shapes/shapes.h"
 #include "util/alloc.h"
@@ -57,10 +59,21 @@ typedef struct PrimRef {
 #define REF_COSTLY 0x80000000u /* scene indices are ints: below 2^31 */
 #define REF_INDEX(r) ((r).idx & ~REF_COSTLY)
 
+/* Subtrees of at most this many references hand theirs back as soon as
+ * they are built: their scene indices go to the leaf order and the pages
+ * of the reference array wholly inside them are returned to the kernel.
+ * The references then never coexist with the whole node array: on 10^6
+ * spheres the build's peak fell from 28 + 37 MB (references + nodes) to
+ * the nodes and the order.  (8192 references are 56 pages: the at most two
+ * pages shared with a neighbouring range, kept until the end, are noise.) */
+#define BVH_RELEASE_REFS 8192
+
 typedef struct Build {
     BvhNode *nodes;
     atomic_uint used;
     PrimRef *ref;
+    uint32_t *order; /* leaf order, filled as subtrees release their references */
+    size_t page;     /* the system's page size */
     int spawn_depth; /* subtrees above this depth may get their own thread */
 } Build;
 
@@ -145,15 +158,16 @@ typedef struct Job {
     uint32_t node, lo, hi;
     const struct Range *rg;
     int depth;
+    uint32_t parent_n;
 } Job;
 
-static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi,
-                       const struct Range *rg, int depth);
+static void build_sub(Build *bd, uint32_t node, uint32_t lo, uint32_t hi,
+                      const struct Range *rg, int depth, uint32_t parent_n);
 
 static void *job_main(void *arg)
 {
     Job *j = arg;
-    build_node(j->bd, j->node, j->lo, j->hi, j->rg, j->depth);
+    build_sub(j->bd, j->node, j->lo, j->hi, j->rg, j->depth, j->parent_n);
     return NULL;
 }
 
@@ -289,15 +303,43 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
     nd->axis = (uint16_t)axis;
     if (depth < bd->spawn_depth && n >= BVH_PARALLEL_MIN) {
         pthread_t tid;
-        Job j = {bd, c + 1, mid, hi, &sub[1], depth + 1};
+        Job j = {bd, c + 1, mid, hi, &sub[1], depth + 1, n};
         if (pthread_create(&tid, NULL, job_main, &j) == 0) {
-            build_node(bd, c, lo, mid, &sub[0], depth + 1);
+            build_sub(bd, c, lo, mid, &sub[0], depth + 1, n);
             pthread_join(tid, NULL);
             return;
         }
     }
-    build_node(bd, c, lo, mid, &sub[0], depth + 1);
-    build_node(bd, c + 1, mid, hi, &sub[1], depth + 1);
+    build_sub(bd, c, lo, mid, &sub[0], depth + 1, n);
+    build_sub(bd, c + 1, mid, hi, &sub[1], depth + 1, n);
+}
+
+/* The subtree over ref[lo, hi) is built: write its scene indices to the
+ * leaf order and give the kernel back the pages wholly inside the range
+ * (nothing reads these references again; a page is zero if touched). */
+static void refs_release(Build *bd, uint32_t lo, uint32_t hi)
+{
+    for (uint32_t i = lo; i < hi; i++)
+        bd->order[i] = REF_INDEX(bd->ref[i]);
+#ifdef MADV_DONTNEED
+    uintptr_t a = (uintptr_t)(bd->ref + lo), e = (uintptr_t)(bd->ref + hi);
+    a = (a + bd->page - 1) & ~(uintptr_t)(bd->page - 1);
+    e &= ~(uintptr_t)(bd->page - 1);
+    if (e > a)
+        (void)madvise((void *)a, e - a, MADV_DONTNEED); /* advice: failing only costs memory */
+#endif
+}
+
+/* build_node, then, for a subtree at most BVH_RELEASE_REFS large whose
+ * parent (of parent_n references; the root's is UINT32_MAX) is larger,
+ * release its references.  Every reference is in exactly one such subtree,
+ * as every node of more than BVH_MAX_LEAF references is split. */
+static void build_sub(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const Range *rg,
+                      int depth, uint32_t parent_n)
+{
+    build_node(bd, node, lo, hi, rg, depth);
+    if (hi - lo <= BVH_RELEASE_REFS && parent_n > BVH_RELEASE_REFS)
+        refs_release(bd, lo, hi);
 }
 
 /* An object the tree can hold: a finite, non-empty, NaN-free world box.
@@ -372,12 +414,13 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     }
     b->objs = objs;
     b->nodes = pt_malloc((size_t)(2 * nb) * sizeof *b->nodes);
+    b->order = pt_malloc((size_t)nb * sizeof *b->order);
     if (nu) {
         b->unbounded = pt_malloc((size_t)nu * sizeof *b->unbounded);
         b->unb_order = pt_malloc((size_t)nu * sizeof *b->unb_order);
     }
     bd.nodes = b->nodes;
-    if (!b->nodes || (nu && (!b->unbounded || !b->unb_order))) {
+    if (!b->nodes || !b->order || (nu && (!b->unbounded || !b->unb_order))) {
         pt_free(bd.ref);
         bvh_free(b);
         return false;
@@ -394,18 +437,12 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     range_empty(&all);
     for (int i = 0; i < nb; i++)
         range_add(&all, bd.ref[i].b);
-    build_node(&bd, 0, 0, (uint32_t)nb, &all, 0);
-    /* Leaf order: the scene indices, packed in place at the front of the
-     * reference array (entry i goes to bytes [4i, 4i+4), which only
-     * overlap entries already read), which then shrinks to them. */
-    unsigned char *raw = (unsigned char *)bd.ref;
-    for (int i = 0; i < nb; i++) {
-        uint32_t idx = REF_INDEX(bd.ref[i]);
-        memcpy(raw + (size_t)i * sizeof idx, &idx, sizeof idx);
-    }
-    b->order = pt_realloc(bd.ref, (size_t)nb * sizeof *b->order);
-    if (!b->order) /* shrinking failed: keep the bigger block */
-        b->order = (uint32_t *)(void *)bd.ref;
+    bd.order = b->order;
+    long pg = sysconf(_SC_PAGESIZE);
+    bd.page = pg > 0 ? (size_t)pg : 4096;
+    /* Fills b->order (leaf order: scene indices) subtree by subtree. */
+    build_sub(&bd, 0, 0, (uint32_t)nb, &all, 0, UINT32_MAX);
+    pt_free(bd.ref);
     b->n_nodes = (int)atomic_load(&bd.used);
     b->n_prims = nb;
     BvhNode *shrunk = pt_realloc(b->nodes, (size_t)b->n_nodes * sizeof *b->nodes);

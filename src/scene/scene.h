@@ -218,7 +218,8 @@ static inline const Transform *texture_trans(const Texture *t)
 /* The compact texture of solid colour c whose finish is marker->rgb_finish. */
 static inline Texture texture_rgb(const Pigment *marker, Rgb c)
 {
-    Texture t = {.pigment = marker};
+    Texture t;
+    t.pigment = marker;
     t.rgb = c;
     return t;
 }

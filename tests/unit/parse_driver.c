@@ -30,7 +30,10 @@ static void dump(const PtScene *ps)
     for (int i = 0; i < s->n_objects; i++) {
         const Object *o = s->objects[i];
         printf("object %s flags %u", o->cls->name, o->flags);
-        if (o->texture && o->texture->pigment) {
+        if (o->texture && texture_is_rgb(o->texture)) { /* compact: a solid rgb */
+            const Rgb *c = &o->texture->rgb;
+            printf(" solid %.6g %.6g %.6g %.6g %.6g", c->r, c->g, c->b, 0.0, 0.0);
+        } else if (o->texture && o->texture->pigment) {
             const Pigment *p = o->texture->pigment;
             if (p->kind == PIG_SOLID)
                 printf(" solid %.6g %.6g %.6g %.6g %.6g", p->colour.r, p->colour.g, p->colour.b,
@@ -38,9 +41,10 @@ static void dump(const PtScene *ps)
             else
                 printf(" checker");
         }
-        if (o->texture && o->texture->finish)
-            printf(" phong %.6g reflection %.6g", o->texture->finish->phong,
-                   o->texture->finish->reflection.r);
+        if (o->texture) {
+            const Finish *f = texture_finish(o->texture);
+            printf(" phong %.6g reflection %.6g", f->phong, f->reflection.r);
+        }
         printf("\n");
     }
 }

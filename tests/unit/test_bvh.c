@@ -147,6 +147,21 @@ static void compare(const char *name, Object **objs, int n, int nrays, double sp
     if (!ok1 || !ok2)
         return;
     unsigned char *c1 = calloc((size_t)n + 1, 1), *c2 = calloc((size_t)n + 1, 1);
+    if (!tree.flat) {
+        /* The leaf order (filled subtree by subtree while the build hands
+         * its references back) holds every bounded object exactly once,
+         * and no unbounded one. */
+        int dup = 0;
+        for (int u = 0; u < tree.n_unbounded; u++)
+            c1[tree.unb_order[u]] = 1;
+        for (int i = 0; i < tree.n_prims; i++)
+            dup += tree.order[i] >= (uint32_t)n || c1[tree.order[i]]++ != 0;
+        char m[160];
+        snprintf(m, sizeof m, "%s: leaf order is a permutation of the bounded objects (%d bad)",
+                 name, dup);
+        check(dup == 0 && tree.n_prims + tree.n_unbounded == n, m);
+        memset(c1, 0, (size_t)n + 1);
+    }
     int bad_near = 0, bad_any = 0, bad_stop = 0, hits = 0;
     for (int k = 0; k < nrays; k++) {
         Ray r = {rnd_vec(-1.5 * spread, 1.5 * spread), rnd_dir()};
