@@ -53,6 +53,7 @@ CONFORMANCE_SCENES = \
 	scenes/sky_sphere.pov \
 	scenes/specular.pov \
 	scenes/syntax_commas.pov \
+	scenes/texture_compact.pov \
 	scenes/transforms.pov
 TESTS += $(CONFORMANCE_SCENES)
 EXTRA_DIST += $(CONFORMANCE_SCENES) tests/conformance/check-scene.sh \
