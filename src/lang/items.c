@@ -460,18 +460,23 @@ Value item_parse_rvalue(Parser *P)
 }
 
 /* #default: what an object added to the scene from now on uses where it
- * has no texture, or still has the built-in default pigment or finish. */
-static void apply_defaults(Parser *P, Object *o)
+ * has no texture, or still has the built-in default pigment or finish.
+ * `inherited`: an enclosing CSG has a texture, which o takes over at
+ * prepare time when it has none of its own (so it must not get the
+ * default: FreeCAD's union { mesh2 {...} ... texture {...} } under
+ * #default { finish { ambient 0 } } rendered black). */
+static void apply_defaults(Parser *P, Object *o, bool inherited)
 {
     if (!P->def_texture)
         return;
     if (o->cls->csg) {
         Csg *c = (Csg *)o;
         for (int i = 0; i < c->n; i++)
-            apply_defaults(P, c->children[i]);
+            apply_defaults(P, c->children[i], inherited || o->texture);
     }
     if (!o->texture) {
-        o->texture = P->def_texture;
+        if (!inherited)
+            o->texture = P->def_texture;
         return;
     }
     /* (P->def_texture is in the general form; a compact texture has its
@@ -527,7 +532,7 @@ void item_parse_scene(Parser *P)
         default:
             if (obj_starts(P)) { /* every object statement (objects.c) */
                 Object *o = obj_parse(P);
-                apply_defaults(P, o);
+                apply_defaults(P, o, false);
                 if (!scene_add_object(P->scene, o))
                     lang_nomem(P);
                 break;
@@ -541,7 +546,7 @@ void item_parse_scene(Parser *P)
                     /* A bare object identifier adds the object, as in
                      * POV-Ray (Open Babel ends its files with `mol_0`). */
                     Object *o = array_object_ref(P);
-                    apply_defaults(P, o);
+                    apply_defaults(P, o, false);
                     if (!scene_add_object(P->scene, o))
                         lang_nomem(P);
                     break;

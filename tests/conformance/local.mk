@@ -19,6 +19,7 @@ CONFORMANCE_SCENES = \
 	scenes/camera_v31.pov \
 	scenes/checker.pov \
 	scenes/colors_inc.pov \
+	scenes/default_csg.pov \
 	scenes/expressions.pov \
 	scenes/filter_unversioned.pov \
 	scenes/filtered_shadows.pov \
