@@ -42,8 +42,8 @@ Vec3 radiosity_direction(int i, int n);
  * hemisphere does not see what p's sees). */
 double radiosity_weight(const RadEntry *e, Vec3 p, Vec3 n, double a);
 
-/* The cache for scene s rendered w pixels wide by camera rays from `eye`;
- * NULL if the scene has no radiosity or memory ran out (*nomem says which). */
+/* An empty cache for scene s (its radiosity settings and camera); NULL if
+ * the scene has no radiosity or memory ran out (*nomem says which). */
 RadCache *radiosity_new(const Scene *s, bool *nomem);
 void radiosity_free(RadCache *c);
 /* Per-thread job storage (NULL: out of memory). */
