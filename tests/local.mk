@@ -11,3 +11,4 @@ include $(srcdir)/tests/patch.mk
 include $(srcdir)/tests/scene.mk
 include $(srcdir)/tests/exporters.mk
 include $(srcdir)/tests/atmos.mk
+include $(srcdir)/tests/uv.mk

@@ -97,7 +97,9 @@
     K(MINIMUM_REUSE, "minimum_reuse") K(NEAREST_COUNT, "nearest_count") \
     K(NO_RADIOSITY, "no_radiosity") K(PRETRACE_START, "pretrace_start") \
     K(PRETRACE_END, "pretrace_end") K(RECURSION_LIMIT, "recursion_limit") \
-    K(SUBSURFACE, "subsurface")
+    K(SUBSURFACE, "subsurface") \
+    /* uv mapping and image maps (issue 5) */ \
+    K(UV_MAPPING, "uv_mapping")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -136,7 +138,7 @@
     X("sor") X("sphere_sweep") X("spherical") \
     X("spline") \
     X("superellipsoid") X("text") X("texture_map") \
-    X("ultra_wide_angle") X("uv_mapping") X("variance") \
+    X("ultra_wide_angle") X("variance") \
     X("warp") X("waves") X("wrinkles")
 
 #endif /* PT_LANG_KEYWORDS_H */

@@ -17,9 +17,10 @@
  * Without normal_indices a mesh2 with as many normals as vertices uses the
  * vertex indices for the normals (POV-Ray's rule).  A triangle's own
  * texture (mesh) or texture indices (mesh2: one, or three blended across
- * the triangle by barycentric weights) win over the mesh's texture.  Not
- * used yet (parsed and checked only): uv vectors and indices, hierarchy
- * (the BVH is always built). */
+ * the triangle by barycentric weights) win over the mesh's texture.  uv
+ * vectors give uv_mapping its (u, v) (a mesh2 without uv_indices indexes
+ * them by the vertex indices).  Not used (parsed only): hierarchy (the BVH
+ * is always built). */
 #include "lang/mesh.h"
 
 #include "shapes/mesh.h"
@@ -58,13 +59,36 @@ static void *grow_finish(Parser *P, Grow *g)
     return a;
 }
 
-static void skip_uv_vectors(Parser *P)
+/* The uv vectors of a mesh being collected: uv (entry 0 is (0, 0), for
+ * triangles that give none) and one index triple per triangle. */
+typedef struct UvGrow {
+    Grow uv, idx;
+    bool any; /* some triangle gave uv_vectors */
+} UvGrow;
+
+static void uv_push(Parser *P, Grow *g, Vec3 v)
 {
+    double *e = grow_push(P, g);
+    e[0] = v.x;
+    e[1] = v.y;
+}
+
+/* uv_vectors V2 ',' V2 ',' V2 of a mesh triangle (after the keyword);
+ * uv[0] must already hold (0, 0). */
+static void mesh_tri_uv(Parser *P, UvGrow *g, bool given)
+{
+    int32_t *ix = grow_push(P, &g->idx);
     for (int k = 0; k < 3; k++) {
+        if (!given) {
+            ix[k] = 0;
+            continue;
+        }
         if (k)
             lang_comma(P);
-        (void)expr_vector(P);
+        ix[k] = (int32_t)g->uv.n;
+        uv_push(P, &g->uv, expr_vector(P));
     }
+    g->any |= given;
 }
 
 /* The textures of a mesh's triangles being collected: distinct textures
@@ -102,7 +126,8 @@ static int32_t tex_index(Parser *P, TexGrow *g, const Texture *t)
 }
 
 /* A triangle of a mesh: flat (n = 0) or smooth. */
-static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, TexGrow *gx, bool smooth)
+static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, TexGrow *gx, UvGrow *gu,
+                          bool smooth)
 {
     Token open = P->tok;
     lang_expect(P, '{');
@@ -116,8 +141,7 @@ static void mesh_triangle(Parser *P, Grow *gv, Grow *gn, Grow *gt, TexGrow *gx, 
             n[k] = expr_vector(P);
         }
     }
-    if (lang_accept(P, TOK_UV_VECTORS))
-        skip_uv_vectors(P);
+    mesh_tri_uv(P, gu, lang_accept(P, TOK_UV_VECTORS));
     const Texture *tx = NULL;
     if (lang_test(P, TOK_TEXTURE))
         tx = tex_defaults(P, tex_parse_texture(P));
@@ -151,10 +175,18 @@ static Object *parse_mesh(Parser *P, Mesh **mp)
     Grow gv = {NULL, 0, 0, sizeof(Vec3)}, gn = {NULL, 0, 0, sizeof(Vec3)},
          gt = {NULL, 0, 0, sizeof(MeshTri)};
     TexGrow gx = {{NULL, 0, 0, sizeof(const Texture *)}, {NULL, 0, 0, 3 * sizeof(int32_t)}};
+    UvGrow gu = {{NULL, 0, 0, 2 * sizeof(double)}, {NULL, 0, 0, 3 * sizeof(int32_t)}, false};
+    uv_push(P, &gu.uv, v3(0, 0, 0));
     while (lang_test(P, TOK_TRIANGLE) || lang_test(P, TOK_SMOOTH_TRIANGLE)) {
         bool smooth = lang_test(P, TOK_SMOOTH_TRIANGLE);
         lang_advance(P);
-        mesh_triangle(P, &gv, &gn, &gt, &gx, smooth);
+        mesh_triangle(P, &gv, &gn, &gt, &gx, &gu, smooth);
+    }
+    MeshUv uv = {NULL, 0, NULL};
+    if (gu.any) {
+        uv.nuv = (int)gu.uv.n;
+        uv.uv = grow_finish(P, &gu.uv);
+        uv.idx = grow_finish(P, &gu.idx);
     }
     int nv = (int)gv.n, nn = (int)gn.n, nt = (int)gt.n;
     Vec3 *v = grow_finish(P, &gv);
@@ -162,7 +194,7 @@ static Object *parse_mesh(Parser *P, Mesh **mp)
     MeshTri *t = grow_finish(P, &gt);
     MeshTextures mt = {grow_finish(P, &gx.tex), (int)gx.tex.n, grow_finish(P, &gx.set),
                        (int)gx.set.n};
-    Object *o = mesh_new(&P->scene->arena, v, nv, n, nn, t, nt, &mt);
+    Object *o = mesh_new_uv(&P->scene->arena, v, nv, n, nn, t, nt, &mt, &uv);
     if (!o)
         lang_nomem(P);
     *mp = (Mesh *)o;
@@ -219,8 +251,9 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
         for (int i = 0; i < nn; i++)
             n[i] = v3_len(n[i]) > 0.0 ? v3_norm(n[i]) : n[i];
     }
+    Vec3 *uvv = NULL;
     if (lang_accept(P, TOK_UV_VECTORS))
-        (void)vector_block(P, "uv_vectors", &nuv);
+        uvv = vector_block(P, "uv_vectors", &nuv);
     const Texture **texl = NULL;
     if (lang_accept(P, TOK_TEXTURE_LIST)) {
         Token open = P->tok;
@@ -310,15 +343,52 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
         for (int i = 0; i < nt; i++)
             for (int k = 0; k < 3; k++)
                 t[i].n[k] = t[i].v[k];
-    if (lang_accept(P, TOK_UV_INDICES)) {
+    MeshUv uv = {NULL, 0, NULL};
+    if (nuv > 0) {
+        double(*u2)[2] = arena_alloc(a, (size_t)nuv * sizeof *u2);
+        uv.idx = arena_alloc(a, (size_t)(nt ? nt : 1) * sizeof *uv.idx);
+        if (!u2 || !uv.idx)
+            lang_nomem(P);
+        for (int i = 0; i < nuv; i++) {
+            u2[i][0] = uvv[i].x;
+            u2[i][1] = uvv[i].y;
+        }
+        uv.uv = (const double(*)[2])u2;
+        uv.nuv = nuv;
+    }
+    if (lang_test(P, TOK_UV_INDICES)) {
+        Token kw = P->tok;
+        lang_advance(P);
         Token open = P->tok;
         int c = block_count(P, "uv_indices");
+        if (!uv.idx)
+            lang_error_at(P, &kw, PT_ERR_PARSE, "uv_indices without uv_vectors");
+        if (c != nt)
+            lang_error_at(P, &open, PT_ERR_PARSE, "uv_indices has %d entries, face_indices %d",
+                          c, nt);
         for (int i = 0; i < c; i++) {
             lang_accept(P, ',');
-            (void)expr_vector(P);
+            Token at = P->tok;
+            Vec3 f = expr_vector(P);
+            uv.idx[i][0] = check_index(P, &at, f.x, nuv, "uv");
+            uv.idx[i][1] = check_index(P, &at, f.y, nuv, "uv");
+            uv.idx[i][2] = check_index(P, &at, f.z, nuv, "uv");
         }
         lang_accept(P, ',');
         lang_expect_close(P, '}', "uv_indices", &open);
+    } else if (uv.idx) {
+        /* POV-Ray's rule, as for normals: the vertex indices index the uv
+         * vectors too (measured: a mesh2 with as many uv_vectors as
+         * vertices and no uv_indices blends them per vertex). */
+        for (int i = 0; i < nt; i++)
+            for (int k = 0; k < 3; k++) {
+                if (t[i].v[k] >= nuv)
+                    lang_error_at(P, &P->tok, PT_ERR_PARSE,
+                                  "mesh2 has %d uv_vectors and no uv_indices, but face %d uses "
+                                  "vertex %d",
+                                  nuv, i, (int)t[i].v[k]);
+                uv.idx[i][k] = t[i].v[k];
+            }
     }
     /* A smooth triangle whose normals are all zero is drawn flat. */
     for (int i = 0; i < nt; i++)
@@ -326,7 +396,7 @@ static Object *parse_mesh2(Parser *P, Mesh **mp)
             v3_len(n[t[i].n[2]]) == 0.0)
             t[i].n[0] = t[i].n[1] = t[i].n[2] = -1;
     MeshTextures mt = {texl, ntex, (const int32_t(*)[3])sets, nsets};
-    Object *o = mesh_new(a, v, nv, n, nn, t, nt, &mt);
+    Object *o = mesh_new_uv(a, v, nv, n, nn, t, nt, &mt, &uv);
     if (!o)
         lang_nomem(P);
     *mp = (Mesh *)o;

@@ -3,6 +3,7 @@
  * BICUBIC_PATCH = bicubic_patch '{' { PATCH_ITEM } VECTOR { [','] VECTOR }
  *                 (16 vectors) { MODIFIER } '}'
  * PATCH_ITEM    = type FLOAT | flatness FLOAT | u_steps FLOAT | v_steps FLOAT
+ *               | uv_vectors V2 [','] V2 [','] V2 [','] V2
  *               | accuracy exact   (povtrace extension: the true surface;
  *                                   POV-Ray rejects `accuracy` here)
  * As in POV-Ray, `type` is required and must be 0 or 1; steps are
@@ -39,7 +40,8 @@ Object *patch_parse_args(Parser *P, int kind, const Token *kw)
         return parse_bspline(P, kw);
     int type = -1, us = 0, vs = 0;
     double flat = 0.0;
-    bool exact = false;
+    bool exact = false, have_uv = false;
+    double uv[4][2];
     for (;;) {
         if (lang_accept(P, TOK_TYPE)) {
             Token at = P->tok;
@@ -53,6 +55,15 @@ Object *patch_parse_args(Parser *P, int kind, const Token *kw)
             us = parse_steps(P);
         } else if (lang_accept(P, TOK_V_STEPS)) {
             vs = parse_steps(P);
+        } else if (lang_accept(P, TOK_UV_VECTORS)) {
+            for (int k = 0; k < 4; k++) {
+                if (k)
+                    lang_accept(P, ',');
+                Vec3 c = expr_vector(P);
+                uv[k][0] = c.x;
+                uv[k][1] = c.y;
+            }
+            have_uv = true;
         } else if (lang_accept(P, TOK_ACCURACY)) {
             lang_expect(P, TOK_EXACT);
             exact = true;
@@ -73,6 +84,8 @@ Object *patch_parse_args(Parser *P, int kind, const Token *kw)
         lang_nomem(P);
     if (exact)
         bicubic_set_exact(o);
+    if (have_uv)
+        bicubic_set_uv(o, (const double(*)[2])uv);
     return o;
 }
 

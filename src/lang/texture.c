@@ -86,7 +86,9 @@ static Pigment *list_entry(Parser *P)
 
 /* The items of a pigment block up to its closing token, which is '}' in a
  * pigment and ']' in a pigment_map entry (not consumed).
- * PIGMENT_BODY = [ PIGMENT_IDENT ] [ COLOUR | CHECKER | PATTERN ] { PIGMENT_MODIFIER }
+ * PIGMENT_BODY = [ 'uv_mapping' ] [ PIGMENT_IDENT ] [ 'uv_mapping' ]
+ *                [ COLOUR | CHECKER | PATTERN ]
+ *                { PIGMENT_MODIFIER | 'uv_mapping' }
  * CHECKER = 'checker' [ LIST_ENTRY [ ',' ] [ LIST_ENTRY ] ]
  * PATTERN = 'gradient' VECTOR | 'marble' | 'wood' | 'onion' | 'radial' | 'leopard'
  *         | 'spiral1' F | 'bozo' | 'spotted' | 'granite'
@@ -95,6 +97,7 @@ static Pigment *list_entry(Parser *P)
  *         | 'octaves' F | 'omega' F | 'lambda' F */
 static void pigment_body(Parser *P, const char *block, Pigment *p)
 {
+    bool uv = lang_accept(P, TOK_UV_MAPPING); /* may come before the identifier */
     const Value *id = ident_of_kind(P, VAL_PIGMENT);
     if (id) {
         pigment_load(p, id->p.pig);
@@ -102,6 +105,8 @@ static void pigment_body(Parser *P, const char *block, Pigment *p)
     } else {
         pigment_load(p, &pigment_default);
     }
+    if (lang_accept(P, TOK_UV_MAPPING) || uv)
+        p->uv_mapping = true;
     if (lang_accept(P, TOK_CHECKER)) {
         p->kind = PIG_CHECKER;
         p->trans = NULL;
@@ -125,6 +130,8 @@ static void pigment_body(Parser *P, const char *block, Pigment *p)
         Transform t;
         if (xform_parse_item(P, &t))
             pigment_transform(P, p, &t);
+        else if (lang_accept(P, TOK_UV_MAPPING))
+            p->uv_mapping = true;
         else if (pat_parse_modifier(P, p))
             continue;
         else if (P->tok.kind == '}' || P->tok.kind == ']')
@@ -256,7 +263,8 @@ static void bake(Parser *P, Texture *t)
     }
 }
 
-/* TEXTURE = 'texture' '{' [ TEXTURE_IDENT ] { PIGMENT | FINISH | TRANSFORM_ITEM } '}' */
+/* TEXTURE = 'texture' '{' [ TEXTURE_IDENT ]
+ *           { PIGMENT | FINISH | TRANSFORM_ITEM | 'uv_mapping' } '}' */
 Texture *tex_parse_texture(Parser *P)
 {
     lang_expect(P, TOK_TEXTURE);
@@ -272,6 +280,7 @@ Texture *tex_parse_texture(Parser *P)
         *t = texture_default;
     }
     bake(P, t);
+    bool uv = false;
     for (;;) {
         Transform x;
         if (P->tok.kind == TOK_PIGMENT) {
@@ -290,6 +299,8 @@ Texture *tex_parse_texture(Parser *P)
             /* (a compact texture's solid colour is the same everywhere) */
             if (!texture_is_rgb(t))
                 t->pigment = tex_transform_pigment(P, t->pigment, &x);
+        } else if (lang_accept(P, TOK_UV_MAPPING)) {
+            uv = true;
         } else if (P->tok.kind == '}')
             break;
         else
@@ -297,6 +308,15 @@ Texture *tex_parse_texture(Parser *P)
     }
     lang_expect_close(P, '}', "texture", &open);
     lang_leave(P);
+    /* texture { uv_mapping ... } is kept on the texture's pigment (a solid
+     * colour is the same at every point, so a compact texture needs
+     * nothing). */
+    if (uv && !texture_is_rgb(t) && t->pigment && t->pigment->kind != PIG_SOLID &&
+        !t->pigment->uv_mapping) {
+        Pigment *c = tex_copy_pigment(P, t->pigment);
+        c->uv_mapping = true;
+        t->pigment = c;
+    }
     return t;
 }
 

@@ -115,6 +115,13 @@ Colour render_pigment_at(const Object *o, Vec3 p);
 /* Colour of texture tx's pigment at point p (in the texture's space). */
 Colour render_texture_pigment(const Texture *tx, Vec3 p);
 
+/* Does texture tx use uv_mapping (texture { uv_mapping } is kept on its
+ * pigment by the parser)? */
+bool render_texture_uses_uv(const Texture *tx);
+/* The surface point (u, v, 0) of hit h at world point p (ObjectClass.uv,
+ * or POV-Ray's fallback for kinds without one: (p.x, p.y, 0)). */
+Vec3 render_hit_uv(const Hit *h, Vec3 p);
+
 /* One of the textures a hit shows: the texture (never NULL), its pigment
  * colour at the hit and its weight. */
 typedef struct SurfaceTex {

@@ -24,22 +24,56 @@ Colour render_pigment_at(const Object *o, Vec3 p)
     return render_texture_pigment(o->texture ? o->texture : &texture_default, p);
 }
 
+bool render_texture_uses_uv(const Texture *tx)
+{
+    const Pigment *pg = tx->pigment;
+    return pg && (pg->kind == PIG_CHECKER || pg->kind == PIG_PATTERN) && pg->uv_mapping;
+}
+
+Vec3 render_hit_uv(const Hit *h, Vec3 p)
+{
+    const Object *o = h->obj;
+    if (!o->cls->uv)
+        return v3(p.x, p.y, 0.0); /* POV-Ray 3.7's fallback: the world x, y */
+    Vec3 lp = o->trans ? matrix_point(&o->trans->inv, p) : p;
+    double uv[2];
+    o->cls->uv(o, lp, h, uv);
+    return v3(uv[0], uv[1], 0.0);
+}
+
+/* The pigment colour of texture t at the hit: at the surface point (u, v,
+ * 0) when t uses uv_mapping (computed once per hit, in *uv, *have_uv),
+ * else at p. */
+static Colour hit_pigment(const Texture *t, const Hit *h, Vec3 world_p, Vec3 p, Vec3 *uv,
+                          bool *have_uv)
+{
+    if (!render_texture_uses_uv(t))
+        return render_texture_pigment(t, p);
+    if (!*have_uv) {
+        *uv = render_hit_uv(h, world_p);
+        *have_uv = true;
+    }
+    return pattern_pigment_eval(t->pigment, *uv);
+}
+
 int render_hit_surface(const Hit *h, Vec3 p, SurfaceTex *out)
 {
     const Object *o = h->obj;
     const Texture *own = o->texture ? o->texture : &texture_default;
     const Texture *tx[OBJ_HIT_TEXTURES];
     double w[OBJ_HIT_TEXTURES];
+    Vec3 uv = v3(0, 0, 0);
+    bool have_uv = false;
     int k = o->cls->hit_textures ? o->cls->hit_textures(o, h, tx, w) : 0;
     if (k <= 0) {
-        out[0] = (SurfaceTex){own, render_texture_pigment(own, p), 1.0};
+        out[0] = (SurfaceTex){own, hit_pigment(own, h, p, p, &uv, &have_uv), 1.0};
         return 1;
     }
     /* Textures of the hook live in object space. */
     Vec3 lp = o->trans ? matrix_point(&o->trans->inv, p) : p;
     for (int i = 0; i < k; i++) {
         const Texture *t = tx[i] ? tx[i] : own;
-        out[i] = (SurfaceTex){t, render_texture_pigment(t, tx[i] ? lp : p), w[i]};
+        out[i] = (SurfaceTex){t, hit_pigment(t, h, p, tx[i] ? lp : p, &uv, &have_uv), w[i]};
     }
     return k;
 }

@@ -128,6 +128,7 @@ typedef struct Pigment {
     PatternKind pattern;
     Vec3 axis;                /* PAT_GRADIENT: unit direction */
     int arms;                 /* PAT_SPIRAL1 */
+    bool uv_mapping;          /* evaluated at the hit's surface (u, v, 0) */
     double frequency, phase;  /* value * frequency + phase, wrapped; defaults 1, 0 */
     WaveKind wave;
     const BlendMap *map;      /* NULL: the pattern's built-in map */
@@ -260,6 +261,12 @@ typedef struct ObjectClass {
      * object-space point); a NULL entry stands for o->texture. */
     int (*hit_textures)(const struct Object *o, const Hit *h, const struct Texture **tx,
                         double *w);
+    /* Optional (NULL: the kind has no surface coordinates, and uv_mapping
+     * sees the world point's x and y, as POV-Ray 3.7 does for plane,
+     * cylinder, cone, disc, triangle...: measured).  The surface (u, v) of
+     * hit h at object-space point p, as POV-Ray 3.7 defines them for the
+     * kind; called only for a hit whose texture uses uv_mapping. */
+    void (*uv)(const struct Object *o, Vec3 p, const Hit *h, double uv[2]);
 } ObjectClass;
 
 /* Most textures one hit blends (a mesh triangle with one per vertex). */

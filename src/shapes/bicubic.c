@@ -17,6 +17,8 @@
  * patch parameters at the hit (affine over each triangle). */
 #include "shapes/bicubic.h"
 
+#include <string.h>
+
 #include "math/raybox.h"
 #include "scene/arena.h"
 #include "shapes/polytri.h"
@@ -219,6 +221,28 @@ static Vec3 bicubic_normal(const Object *o, Vec3 p, const Hit *h)
     return n;
 }
 
+/* uv_mapping: the corners' uv vectors blended bilinearly at the hit's
+ * parameters (affine over each triangle of the tessellation, as the
+ * parameters are). */
+static void bicubic_uv(const Object *o, Vec3 p, const Hit *h, double uv[2])
+{
+    (void)p;
+    const Bicubic *b = (const Bicubic *)o;
+    double s = h->v, t = h->u; /* POV-Ray's u, v */
+    double w[4] = {(1 - s) * (1 - t), s * (1 - t), s * t, (1 - s) * t};
+    uv[0] = uv[1] = 0.0;
+    for (int k = 0; k < 4; k++) {
+        uv[0] += w[k] * b->uvc[k][0];
+        uv[1] += w[k] * b->uvc[k][1];
+    }
+}
+
+void bicubic_set_uv(Object *o, const double uv[4][2])
+{
+    Bicubic *b = (Bicubic *)o;
+    memcpy(b->uvc, uv, sizeof b->uvc);
+}
+
 static BBox bicubic_bounds(const Object *o) { return ((const Bicubic *)o)->box; }
 
 const ObjectClass bicubic_class = {
@@ -228,6 +252,7 @@ const ObjectClass bicubic_class = {
     .normal = bicubic_normal,
     .bounds = bicubic_bounds,
     .size = sizeof(Bicubic),
+    .uv = bicubic_uv,
 };
 
 static int clamp_steps(int s)
@@ -247,6 +272,8 @@ Object *bicubic_new(Arena *a, const Vec3 cp[16], int type, double flatness, int 
         b->cp[k] = cp[k];
     b->type = type;
     b->flatness = flatness;
+    static const double uv_default[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    memcpy(b->uvc, uv_default, sizeof b->uvc);
     b->nu = 1 << clamp_steps(u_steps);
     b->nv = 1 << clamp_steps(v_steps);
     size_t np = (size_t)(b->nu + 1) * (size_t)(b->nv + 1);

@@ -24,6 +24,11 @@ typedef struct Bicubic {
     BBox *block;      /* nbu*nbv boxes over bs x bs cells */
     BBox box;
     bool exact;       /* povtrace extension `accuracy exact`: the true surface */
+    /* uv_vectors: the (u, v) of uv_mapping at the corners cp[0], cp[3],
+     * cp[15], cp[12] (default (0,0) (1,0) (1,1) (0,1)), blended bilinearly
+     * over the parameters: POV-Ray's u runs along the second index (Hit.v
+     * here), its v along the first (measured). */
+    double uvc[4][2];
 } Bicubic;
 
 extern const ObjectClass bicubic_class;
@@ -38,6 +43,9 @@ Vec3 bicubic_eval(const Vec3 cp[16], double u, double v, Vec3 *du, Vec3 *dv);
  * [0, BICUBIC_MAX_STEPS]. */
 Object *bicubic_new(Arena *a, const Vec3 cp[16], int type, double flatness, int u_steps,
                     int v_steps);
+
+/* Set the patch's uv_vectors (the four corners, in POV-Ray's order). */
+void bicubic_set_uv(Object *o, const double uv[4][2]);
 
 /* Switch a patch to exact mode (the true Bezier surface, not the
  * tessellation); its box becomes the control points' box. */

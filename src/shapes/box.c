@@ -87,6 +87,30 @@ static BBox box_bounds(const Object *o)
     return bb;
 }
 
+/* uv_mapping: the box unfolded as a cross (POV-Ray 3.7's manual, "UV
+ * Mapping", figure): with X, Y, Z the point's position in [0, 1] from lo
+ * to hi, the four side faces run along u in quarters, v in [1/3, 2/3] is
+ * Y: -x (u = Z/4), +z (.25 + X/4), +x (.5 + (1 - Z)/4), -z (.75 + (1 -
+ * X)/4); +y sits above +z (v = 2/3 + (1 - Z)/3), -y below it (v = Z/3).
+ * Checked against POV-Ray renders of a rotated box (scenes/uv_shapes.pov). */
+static void box_uv(const Object *o, Vec3 p, const Hit *h, double uv[2])
+{
+    const Box *b = (const Box *)o;
+    Vec3 e = v3_sub(b->hi, b->lo);
+    double x = e.x > 0.0 ? (p.x - b->lo.x) / e.x : 0.0;
+    double y = e.y > 0.0 ? (p.y - b->lo.y) / e.y : 0.0;
+    double z = e.z > 0.0 ? (p.z - b->lo.z) / e.z : 0.0;
+    double third = 1.0 / 3.0;
+    switch (h->face) {
+    case 0: uv[0] = 0.25 * z; uv[1] = third * (1.0 + y); break;
+    case 1: uv[0] = 0.5 + 0.25 * (1.0 - z); uv[1] = third * (1.0 + y); break;
+    case 2: uv[0] = 0.25 + 0.25 * x; uv[1] = third * z; break;
+    case 3: uv[0] = 0.25 + 0.25 * x; uv[1] = third * (3.0 - z); break;
+    case 4: uv[0] = 0.75 + 0.25 * (1.0 - x); uv[1] = third * (1.0 + y); break;
+    default: uv[0] = 0.25 + 0.25 * x; uv[1] = third * (1.0 + y); break;
+    }
+}
+
 const ObjectClass box_class = {
     .name = "box",
     .csg = false,
@@ -95,6 +119,7 @@ const ObjectClass box_class = {
     .normal = box_normal,
     .bounds = box_bounds,
     .size = sizeof(Box),
+    .uv = box_uv,
 };
 
 /* Any two opposite corners, in any order (POV-Ray sorts them too). */

@@ -8,7 +8,8 @@
  * barycentric weights (hit_textures).  With an inside_vector a point is
  * inside when the ray from it along that vector crosses the mesh an odd
  * number of times (POV-Ray's rule for closed meshes); without one nothing
- * is inside. */
+ * is inside.  uv_mapping sees the barycentric blend of the triangle's uv
+ * vectors (MeshUv). */
 #include "shapes/mesh.h"
 
 #include "scene/arena.h"
@@ -71,6 +72,22 @@ static int mesh_hit_textures(const Object *o, const Hit *h, const Texture **tx, 
     return 3;
 }
 
+/* uv_mapping: the barycentric blend of the hit triangle's uv vectors. */
+static void mesh_uv(const Object *o, Vec3 p, const Hit *h, double uv[2])
+{
+    (void)p;
+    const Mesh *m = (const Mesh *)o;
+    uv[0] = uv[1] = 0.0;
+    if (!m->uv.idx)
+        return;
+    const int32_t *ix = m->uv.idx[h->face];
+    double w[3] = {1.0 - h->u - h->v, h->u, h->v};
+    for (int k = 0; k < 3; k++) {
+        uv[0] += w[k] * m->uv.uv[ix[k]][0];
+        uv[1] += w[k] * m->uv.uv[ix[k]][1];
+    }
+}
+
 static BBox mesh_bounds(const Object *o) { return ((const Mesh *)o)->box; }
 
 const ObjectClass mesh_class = {
@@ -81,10 +98,17 @@ const ObjectClass mesh_class = {
     .bounds = mesh_bounds,
     .size = sizeof(Mesh),
     .hit_textures = mesh_hit_textures,
+    .uv = mesh_uv,
 };
 
 Object *mesh_new(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri *tri,
                  int ntri, const MeshTextures *tex)
+{
+    return mesh_new_uv(a, v, nv, n, nn, tri, ntri, tex, NULL);
+}
+
+Object *mesh_new_uv(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri *tri,
+                    int ntri, const MeshTextures *tex, const MeshUv *uv)
 {
     Mesh *m = arena_alloc(a, sizeof *m);
     if (!m)
@@ -99,6 +123,8 @@ Object *mesh_new(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri
     m->ntri = ntri;
     if (tex)
         m->tex = *tex;
+    if (uv && uv->idx)
+        m->uv = *uv;
     if (!mesh_bvh_build(a, m))
         return NULL;
     if (m->bvh.n_nodes) {

@@ -47,6 +47,16 @@ typedef struct MeshTextures {
     int nset;
 } MeshTextures;
 
+/* The triangles' uv vectors (uv_mapping): triangle i's corners have
+ * uv[idx[i][k]], the hit's (u, v) is their barycentric blend.  idx NULL:
+ * the mesh gave none, and every point has (u, v) = (0, 0) (measured on
+ * POV-Ray 3.7).  idx is reordered with the triangles. */
+typedef struct MeshUv {
+    const double (*uv)[2];
+    int nuv;
+    int32_t (*idx)[3];
+} MeshUv;
+
 typedef struct Mesh {
     Object base;
     int nv, nn, ntri;
@@ -54,6 +64,7 @@ typedef struct Mesh {
     const Vec3 *n;        /* unit normals */
     MeshTri *tri;         /* in BVH leaf order */
     MeshTextures tex;     /* triangles' own textures (none: tex.nset 0) */
+    MeshUv uv;            /* uv vectors (none: uv.idx NULL) */
     bool has_inside;
     Vec3 inside_vector;
     MeshBvh bvh;
@@ -69,6 +80,10 @@ extern const ObjectClass mesh_class;
  * triangles are never hit. */
 Object *mesh_new(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri *tri,
                  int ntri, const MeshTextures *tex);
+/* The same with uv vectors (uv NULL or uv->idx NULL: none; uv->idx has
+ * ntri entries, each index below uv->nuv, and is reordered with tri). */
+Object *mesh_new_uv(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri *tri,
+                    int ntri, const MeshTextures *tex, const MeshUv *uv);
 
 /* BVH over the triangles (mesh_bvh.c); reorders m->tri.  False if out of
  * memory. */

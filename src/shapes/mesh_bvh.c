@@ -48,6 +48,7 @@ static double centroid(const Mesh *m, const MeshTri *t, int axis)
  * axis) is at k, smaller before, larger after. */
 static void select_k(const Mesh *m, MeshTri *tri, int lo, int hi, int k, int axis)
 {
+    int32_t(*uvi)[3] = m->uv.idx; /* moved with the triangles */
     while (hi - lo > 1) {
         double piv = centroid(m, &tri[lo + (hi - lo) / 2], axis);
         int i = lo, j = hi - 1;
@@ -60,6 +61,12 @@ static void select_k(const Mesh *m, MeshTri *tri, int lo, int hi, int k, int axi
                 MeshTri s = tri[i];
                 tri[i] = tri[j];
                 tri[j] = s;
+                if (uvi)
+                    for (int c = 0; c < 3; c++) {
+                        int32_t q = uvi[i][c];
+                        uvi[i][c] = uvi[j][c];
+                        uvi[j][c] = q;
+                    }
                 i++;
                 j--;
             }

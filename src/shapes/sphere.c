@@ -72,6 +72,27 @@ static Vec3 sphere_normal(const Object *o, Vec3 p, const Hit *h)
     return v3_sub(p, s->centre);
 }
 
+/* uv_mapping: u the longitude, 0 at +x and rising towards +z (so .75 at
+ * -z, the side facing a default camera), v the latitude, 0 at -y, .5 at
+ * the equator, 1 at +y (measured on POV-Ray 3.7 renders of gradient x and
+ * gradient y uv-mapped on a sphere: 18 points agree to 1e-3, the pixel
+ * position's rounding). */
+static void sphere_uv(const Object *o, Vec3 p, const Hit *h, double uv[2])
+{
+    (void)h;
+    const Sphere *s = (const Sphere *)o;
+    Vec3 d = v3_sub(p, s->centre);
+    double len = v3_len(d);
+    if (!(len > 0.0)) {
+        uv[0] = uv[1] = 0.0;
+        return;
+    }
+    double u = atan2(d.z, d.x) / (2.0 * M_PI);
+    double y = d.y / len;
+    uv[0] = u < 0.0 ? u + 1.0 : u;
+    uv[1] = acos(y < -1.0 ? -1.0 : y > 1.0 ? 1.0 : -y) / M_PI;
+}
+
 static BBox sphere_bounds(const Object *o)
 {
     const Sphere *s = (const Sphere *)o;
@@ -88,6 +109,7 @@ const ObjectClass sphere_class = {
     .normal = sphere_normal,
     .bounds = sphere_bounds,
     .size = sizeof(Sphere),
+    .uv = sphere_uv,
 };
 
 Object *sphere_new(Arena *a, Vec3 centre, double radius)

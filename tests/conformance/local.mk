@@ -55,7 +55,8 @@ CONFORMANCE_SCENES = \
 	scenes/specular.pov \
 	scenes/syntax_commas.pov \
 	scenes/texture_compact.pov \
-	scenes/transforms.pov
+	scenes/transforms.pov \
+	scenes/uv_shapes.pov
 TESTS += $(CONFORMANCE_SCENES)
 EXTRA_DIST += $(CONFORMANCE_SCENES) tests/conformance/check-scene.sh \
 	tests/conformance/table.sh tests/conformance/README.md reference

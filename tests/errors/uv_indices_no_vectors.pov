@@ -1,0 +1,4 @@
+// uv_indices need uv_vectors
+mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }
+  face_indices { 1, <0,1,2> }
+  uv_indices { 1, <0,1,2> } }
