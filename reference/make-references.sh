@@ -39,7 +39,7 @@ render_pov() {
     shift
     for try in 1 2 3; do
         # shellcheck disable=SC2086  # word splitting of the switch lists is wanted
-        (cd "$work" && "$povray" $base "$@" +L/usr/share/povray-3.7/include \
+        (cd "$work" && "$povray" $base "$@" +L/usr/share/povray-3.7/include +L"$scenedir" \
             "+I$n.pov" "+O$n.png" >"$n.log" 2>&1) && return 0
         grep -q 'Timed out waiting for worker thread startup' "$work/$n.log" || return 1
         echo "retry $n  (POV-Ray: timed out waiting for worker thread startup, try $try)"
@@ -48,6 +48,9 @@ render_pov() {
 }
 for scene in "$@"; do
     name=$(basename "$scene" .pov)
+    # The scene runs in $work: files it reads (image_map images) are found
+    # in its own directory through this library path.
+    scenedir=$(cd "$(dirname "$scene")" && pwd)
     if [ -f "$(dirname "$scene")/$name.reference" ]; then
         echo "skip  $name  (compared with reference/$(grep -v '^#' "$(dirname "$scene")/$name.reference" | head -n 1).png)"
         continue

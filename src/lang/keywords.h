@@ -99,7 +99,11 @@
     K(PRETRACE_END, "pretrace_end") K(RECURSION_LIMIT, "recursion_limit") \
     K(SUBSURFACE, "subsurface") \
     /* uv mapping and image maps (issue 5) */ \
-    K(UV_MAPPING, "uv_mapping")
+    K(UV_MAPPING, "uv_mapping") K(IMAGE_MAP, "image_map") K(MAP_TYPE, "map_type") \
+    K(ONCE, "once") K(INTERPOLATE, "interpolate") K(ALL, "all") \
+    K(PREMULTIPLIED, "premultiplied") K(GAMMA, "gamma") K(PNG, "png") K(PPM, "ppm") \
+    K(PGM, "pgm") K(GIF, "gif") K(TGA, "tga") K(JPEG, "jpeg") K(TIFF, "tiff") \
+    K(EXR, "exr") K(HDR, "hdr") K(IFF, "iff") K(SYS, "sys")
 
 /* Words that may follow '#'.  Those not implemented give a clear
  * "'#while' is not supported yet" error when met. */
@@ -124,7 +128,7 @@
     X("dents") \
     X("fisheye") \
     X("focal_point") \
-    X("height_field") X("hexagon") X("image_map") X("interior_texture") \
+    X("height_field") X("hexagon") X("interior_texture") \
     X("irid") X("isosurface") \
     X("julia_fractal") X("lathe") X("lemon") \
     X("looks_like") X("mandel") X("material") X("material_map") \

@@ -373,6 +373,12 @@ Num func_call_expr(Parser *P, const struct PtFunc *f); /* at its name */
 /* ---- builtin.c, array.c ------------------------------------------------- */
 
 bool str_starts(Parser *P);           /* can the lookahead start a string? */
+/* Find a file the scene names (image_map, #include): absolute as given,
+ * else beside the file holding token `from`, in the library paths, then
+ * POV-Ray's include directory.  The path goes in buf; false if nowhere. */
+bool lang_find_file(Parser *P, const Token *from, const char *name, char *buf, size_t n);
+/* imagemap.c: IMAGE_MAP (at 'image_map'): makes p a PIG_IMAGE pigment. */
+void imagemap_parse(Parser *P, Pigment *p);
 const char *str_parse(Parser *P);     /* a string expression (parse arena) */
 bool builtin_is_float(int kind);      /* strlen rand select div ... */
 Num builtin_call(Parser *P);          /* the lookahead is the function */

@@ -235,6 +235,11 @@ static bool resolve_include(Parser *P, const Token *from, const char *name, char
     return false;
 }
 
+bool lang_find_file(Parser *P, const Token *from, const char *name, char *buf, size_t n)
+{
+    return resolve_include(P, from, name, buf, n);
+}
+
 /* #include STRING_EXPR */
 static void do_include(Parser *P, const Token *d)
 {

@@ -87,7 +87,7 @@ static Pigment *list_entry(Parser *P)
 /* The items of a pigment block up to its closing token, which is '}' in a
  * pigment and ']' in a pigment_map entry (not consumed).
  * PIGMENT_BODY = [ 'uv_mapping' ] [ PIGMENT_IDENT ] [ 'uv_mapping' ]
- *                [ COLOUR | CHECKER | PATTERN ]
+ *                [ COLOUR | CHECKER | PATTERN | IMAGE_MAP (imagemap.c) ]
  *                { PIGMENT_MODIFIER | 'uv_mapping' }
  * CHECKER = 'checker' [ LIST_ENTRY [ ',' ] [ LIST_ENTRY ] ]
  * PATTERN = 'gradient' VECTOR | 'marble' | 'wood' | 'onion' | 'radial' | 'leopard'
@@ -119,6 +119,8 @@ static void pigment_body(Parser *P, const char *block, Pigment *p)
             if (P->tok.kind == TOK_PIGMENT || expr_starts(P))
                 p->sub[1] = list_entry(P);
         }
+    } else if (P->tok.kind == TOK_IMAGE_MAP) {
+        imagemap_parse(P, p);
     } else if (pat_parse_kind(P, p)) {
         /* the pattern's defaults are set; modifiers follow */
     } else if (expr_starts(P)) {

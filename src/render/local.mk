@@ -2,6 +2,6 @@
 # and the acceleration structure it traces through (src/accel/)
 libpovtrace_a_SOURCES += src/render/render.h src/render/camera.c src/render/shade.c \
 	src/render/trace.c src/render/sample.c src/render/render.c src/render/area.c \
-	src/render/pattern.h src/render/pattern.c src/render/noise.c src/render/atmos.c \
+	src/render/pattern.h src/render/pattern.c src/render/imagemap.c src/render/noise.c src/render/atmos.c \
 	src/render/radiosity.h src/render/radiosity.c \
 	src/accel/bvh.h src/accel/bvh.c src/accel/bvh_build.c

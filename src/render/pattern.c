@@ -177,6 +177,8 @@ Colour pattern_pigment_eval(const Pigment *pg, Vec3 p)
             const BlendMap *m = pg->map ? pg->map : pattern_default_map(pg->pattern);
             return pattern_map_colour(m, pattern_value(pg, p), p);
         }
+        if (pg->kind == PIG_IMAGE)
+            return pattern_image_colour(pg->image, p);
         if (pg->kind != PIG_CHECKER)
             return pg->colour;
         /* Unit cubes alternate: sub[0] where floor(x)+floor(y)+floor(z) is

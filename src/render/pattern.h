@@ -26,6 +26,10 @@ double pattern_wave(WaveKind w, double v);
 /* Colour of map m at value v; pigment-map entries are evaluated at p. */
 Colour pattern_map_colour(const BlendMap *m, double v, Vec3 p);
 
+/* imagemap.c: the colour (filter, transmit) of image_map im at
+ * pattern-space point p. */
+Colour pattern_image_colour(const ImageMap *im, Vec3 p);
+
 /* The map a pattern uses when it was given none. */
 const BlendMap *pattern_default_map(PatternKind k);
 

@@ -27,7 +27,8 @@ Colour render_pigment_at(const Object *o, Vec3 p)
 bool render_texture_uses_uv(const Texture *tx)
 {
     const Pigment *pg = tx->pigment;
-    return pg && (pg->kind == PIG_CHECKER || pg->kind == PIG_PATTERN) && pg->uv_mapping;
+    return pg && (pg->kind == PIG_CHECKER || pg->kind == PIG_PATTERN || pg->kind == PIG_IMAGE) &&
+           pg->uv_mapping;
 }
 
 Vec3 render_hit_uv(const Hit *h, Vec3 p)

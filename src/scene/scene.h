@@ -72,8 +72,25 @@ typedef enum PigmentKind {
     PIG_SOLID,   /* colour */
     PIG_CHECKER, /* sub[0], sub[1] alternate on the unit cube lattice */
     PIG_PATTERN, /* a pattern value in [0,1] looked up in a colour or pigment map */
-    PIG_INLINE_RGB /* not a pigment: the marker of compact textures (Texture) */
+    PIG_INLINE_RGB, /* not a pigment: the marker of compact textures (Texture) */
+    PIG_IMAGE       /* image_map: the colour of an image (Pigment.image) */
 } PigmentKind;
+
+/* An image_map's image and how it is applied (src/render/imagemap.c).
+ * px holds width*height*5 floats per pixel r g b filter transmit, linear
+ * (the file's gamma decoded at parse time), row 0 the top of the image.
+ * map_type 0 (planar): the image fills x, y in [0, 1]^2, repeated over the
+ * plane unless `once` (outside it: transmit 1), looked up along -z.
+ * interpolate 0: the nearest pixel, 2: bilinear between pixel centres,
+ * 4: the 4 nearest pixel centres weighted by inverse squared distance
+ * (both measured on POV-Ray 3.7, see imagemap.c).  Immutable; shared. */
+typedef struct ImageMap {
+    int width, height;
+    const float *px;
+    int map_type;
+    int interpolate;
+    bool once;
+} ImageMap;
 
 /* The pattern functions of PIG_PATTERN (src/render/pattern.c gives each
  * one's definition). */
@@ -129,6 +146,7 @@ typedef struct Pigment {
     Vec3 axis;                /* PAT_GRADIENT: unit direction */
     int arms;                 /* PAT_SPIRAL1 */
     bool uv_mapping;          /* evaluated at the hit's surface (u, v, 0) */
+    const ImageMap *image;    /* PIG_IMAGE */
     double frequency, phase;  /* value * frequency + phase, wrapped; defaults 1, 0 */
     WaveKind wave;
     const BlendMap *map;      /* NULL: the pattern's built-in map */

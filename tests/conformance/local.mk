@@ -56,7 +56,8 @@ CONFORMANCE_SCENES = \
 	scenes/syntax_commas.pov \
 	scenes/texture_compact.pov \
 	scenes/transforms.pov \
-	scenes/uv_shapes.pov
+	scenes/uv_shapes.pov \
+	scenes/image_map.pov
 TESTS += $(CONFORMANCE_SCENES)
 EXTRA_DIST += $(CONFORMANCE_SCENES) tests/conformance/check-scene.sh \
 	tests/conformance/table.sh tests/conformance/README.md reference

@@ -1,0 +1,96 @@
+/* imagemap.c — render stage: the colour of an image_map pigment at a
+ * point (scene.h ImageMap).  POV-Ray 3.7's conventions, measured on 16-bit
+ * linear renders of a 4x3 PNG on the plane z = 0:
+ *  - the image covers [0, 1]^2 of x, y; column floor(x w), row
+ *    floor((1 - y) h) (row 0 at y near 1), the pattern repeating with
+ *    period 1 both ways; with `once` nothing outside it (transmit 1: the
+ *    surface behind shows unchanged);
+ *  - interpolate 2: bilinear between pixel centres ((i + .5)/w), across the
+ *    repeat seam too, on the decoded (linear) values (18 points agree to
+ *    1e-4);
+ *  - interpolate 4: the four pixel centres around the point weighted by
+ *    1 / squared distance (18 points agree to 2e-3, rounding of the
+ *    16-bit file).
+ * Filter and transmit are blended with the colour. */
+#include <math.h>
+
+#include "render/pattern.h"
+
+/* A point closer than this (in pixels, squared) to a pixel centre takes
+ * that pixel alone under interpolate 4 (guards the 1/d^2 weight). */
+#define IMAGE_NORM_DIST_EPS2 1e-20
+
+/* An image coordinate this close to an integer, relative to its size, is
+ * taken to be on it: the side faces of a box whose edge lies on the image's
+ * edge (x = 0 or 1 up to rounding) then show the image's first column and
+ * row, as POV-Ray shows them, not the last. */
+#define IMAGE_SNAP_REL 1e-9
+
+static double snap(double v)
+{
+    double r = nearbyint(v);
+    return fabs(v - r) <= IMAGE_SNAP_REL * fmax(1.0, fabs(v)) ? r : v;
+}
+
+static int wrap_index(int i, int n)
+{
+    i %= n;
+    return i < 0 ? i + n : i;
+}
+
+static const float *pixel(const ImageMap *im, int i, int j)
+{
+    i = wrap_index(i, im->width);
+    j = wrap_index(j, im->height);
+    return im->px + 5 * ((size_t)j * (size_t)im->width + (size_t)i);
+}
+
+static void add_pixel(double acc[5], const float *p, double w)
+{
+    for (int k = 0; k < 5; k++)
+        acc[k] += w * p[k];
+}
+
+Colour pattern_image_colour(const ImageMap *im, Vec3 p)
+{
+    double x = snap(p.x), y = snap(p.y);
+    if (im->once && (x < 0.0 || x >= 1.0 || y < 0.0 || y >= 1.0))
+        return colour(0, 0, 0, 0, 1);
+    x -= floor(x);
+    y -= floor(y);
+    double fx = x * im->width, fy = (1.0 - y) * im->height; /* in pixels */
+    double acc[5] = {0, 0, 0, 0, 0};
+    if (im->interpolate == 2 || im->interpolate == 4) {
+        double cx = fx - 0.5, cy = fy - 0.5; /* relative to pixel centres */
+        int i0 = (int)floor(cx), j0 = (int)floor(cy);
+        double a = cx - i0, b = cy - j0;
+        if (im->interpolate == 2) {
+            add_pixel(acc, pixel(im, i0, j0), (1 - a) * (1 - b));
+            add_pixel(acc, pixel(im, i0 + 1, j0), a * (1 - b));
+            add_pixel(acc, pixel(im, i0, j0 + 1), (1 - a) * b);
+            add_pixel(acc, pixel(im, i0 + 1, j0 + 1), a * b);
+        } else {
+            double wsum = 0.0;
+            for (int k = 0; k < 4; k++) {
+                int di = k & 1, dj = k >> 1;
+                double dx = a - di, dy = b - dj, d2 = dx * dx + dy * dy;
+                if (d2 < IMAGE_NORM_DIST_EPS2) {
+                    const float *q = pixel(im, i0 + di, j0 + dj);
+                    return colour(q[0], q[1], q[2], q[3], q[4]);
+                }
+                add_pixel(acc, pixel(im, i0 + di, j0 + dj), 1.0 / d2);
+                wsum += 1.0 / d2;
+            }
+            for (int k = 0; k < 5; k++)
+                acc[k] /= wsum;
+        }
+    } else {
+        int i = (int)fx, j = (int)fy;
+        if (i >= im->width)
+            i = im->width - 1;
+        if (j >= im->height)
+            j = im->height - 1;
+        add_pixel(acc, pixel(im, i, j), 1.0);
+    }
+    return colour(acc[0], acc[1], acc[2], acc[3], acc[4]);
+}
