@@ -299,11 +299,11 @@ static void do_declare(Parser *P, bool global)
     if (P->tok.kind == TOK_IDENT && strcmp(P->tok.str, "deprecated") == 0) {
         const Cursor *c = &P->cur[P->ncur - 1];
         const Token *next = &P->files[c->file]->toks[c->pos];
-        if (next->kind == TOK_STRING || (next->kind == TOK_IDENT && strcmp(next->str, "once") == 0)) {
+        if (next->kind == TOK_STRING || next->kind == TOK_ONCE) {
             P->no_macro = true;
             lang_advance(P);
-            if (P->tok.kind == TOK_IDENT)
-                lang_advance(P); /* once */
+            if (P->tok.kind == TOK_ONCE)
+                lang_advance(P);
             if (P->tok.kind != TOK_STRING)
                 lang_error(P, "message string expected after 'deprecated'");
             P->no_macro = true;
