@@ -217,7 +217,11 @@ Finish *tex_parse_finish(Parser *P)
      * for tex_store_finish's comparison. */
     Finish work, *f = &work;
     const Value *id = ident_of_kind(P, VAL_FINISH);
-    memcpy(f, id ? id->p.fin : &finish_default, sizeof *f);
+    /* A finish block starts from the #default finish (measured on POV-Ray
+     * 3.7: under #default { finish { ambient .6 diffuse .2 } } an object's
+     * finish { phong .5 } keeps ambient .6 and diffuse .2). */
+    const Finish *base = P->def_texture ? texture_finish(P->def_texture) : &finish_default;
+    memcpy(f, id ? id->p.fin : base, sizeof *f);
     if (id)
         lang_advance(P);
     for (;;) {

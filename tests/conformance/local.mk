@@ -20,6 +20,7 @@ CONFORMANCE_SCENES = \
 	scenes/checker.pov \
 	scenes/colors_inc.pov \
 	scenes/default_csg.pov \
+	scenes/default_finish.pov \
 	scenes/expressions.pov \
 	scenes/filter_unversioned.pov \
 	scenes/filtered_shadows.pov \
