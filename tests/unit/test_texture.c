@@ -141,9 +141,11 @@ static void test_defaults(void)
           "#default pigment fills an object with only a finish");
     check(tex(ps, 2) && texture_finish(tex(ps, 2))->ambient.r == 0.3,
           "an object without texture takes the #default one");
+    /* POV-Ray 3.7 starts a finish block from the #default finish
+     * (scenes/default_finish.pov): its own diffuse, the default's ambient. */
     check(rgb_is(tex(ps, 3), 0, 0, 1) && texture_finish(tex(ps, 3))->diffuse == 0.2 &&
-              texture_finish(tex(ps, 3))->ambient.r == 0.1,
-          "an own finish is not replaced by the #default");
+              texture_finish(tex(ps, 3))->ambient.r == 0.3,
+          "an own finish builds on the #default finish");
     pt_scene_free(ps);
 }
 
