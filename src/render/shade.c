@@ -196,7 +196,13 @@ Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light 
             f.hl = probe.hl;
         }
     }
-    bvh_segment(&ctx->bvh, &r, f.tmin, f.tmax, OBJ_NO_SHADOW, feeler_visit, &f, &cnt->bvh);
+    /* A feeler nothing stopped empties the cache slot: the next point is
+     * most likely lit too, and a probe of the old blocker would be wasted
+     * (showcase: 237,411 probes for 11,342 cache hits, 9 % of the render,
+     * with the slot kept). */
+    if (!bvh_segment(&ctx->bvh, &r, f.tmin, f.tmax, OBJ_NO_SHADOW, feeler_visit, &f, &cnt->bvh) &&
+        f.blocker)
+        *f.blocker = NULL;
     hitlist_free(&f.hl);
     return f.lc;
 }
