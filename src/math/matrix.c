@@ -51,27 +51,6 @@ bool matrix_invert(Matrix *r, const Matrix *a)
     return true;
 }
 
-Vec3 matrix_point(const Matrix *m, Vec3 p)
-{
-    return v3(m->m[0][0] * p.x + m->m[0][1] * p.y + m->m[0][2] * p.z + m->m[0][3],
-              m->m[1][0] * p.x + m->m[1][1] * p.y + m->m[1][2] * p.z + m->m[1][3],
-              m->m[2][0] * p.x + m->m[2][1] * p.y + m->m[2][2] * p.z + m->m[2][3]);
-}
-
-Vec3 matrix_dir(const Matrix *m, Vec3 d)
-{
-    return v3(m->m[0][0] * d.x + m->m[0][1] * d.y + m->m[0][2] * d.z,
-              m->m[1][0] * d.x + m->m[1][1] * d.y + m->m[1][2] * d.z,
-              m->m[2][0] * d.x + m->m[2][1] * d.y + m->m[2][2] * d.z);
-}
-
-Vec3 matrix_normal(const Matrix *inv, Vec3 n)
-{
-    return v3(inv->m[0][0] * n.x + inv->m[1][0] * n.y + inv->m[2][0] * n.z,
-              inv->m[0][1] * n.x + inv->m[1][1] * n.y + inv->m[2][1] * n.z,
-              inv->m[0][2] * n.x + inv->m[1][2] * n.y + inv->m[2][2] * n.z);
-}
-
 void transform_identity(Transform *t)
 {
     matrix_identity(&t->fwd);

@@ -22,9 +22,33 @@ void matrix_mul(Matrix *r, const Matrix *a, const Matrix *b);
 /* Inverse of an affine matrix; returns false if singular. */
 bool matrix_invert(Matrix *r, const Matrix *a);
 
-Vec3 matrix_point(const Matrix *m, Vec3 p);     /* M p, with translation  */
-Vec3 matrix_dir(const Matrix *m, Vec3 d);       /* M d, no translation    */
-Vec3 matrix_normal(const Matrix *inv, Vec3 n);  /* inv^T n (not normalised) */
+/* The three products below are inline: every transformed object's
+ * intersection, inside test and normal goes through them (as calls they
+ * were 4-10 % of a CSG render, much of it call and return overhead). */
+
+/* M p, with translation. */
+static inline Vec3 matrix_point(const Matrix *m, Vec3 p)
+{
+    return v3(m->m[0][0] * p.x + m->m[0][1] * p.y + m->m[0][2] * p.z + m->m[0][3],
+              m->m[1][0] * p.x + m->m[1][1] * p.y + m->m[1][2] * p.z + m->m[1][3],
+              m->m[2][0] * p.x + m->m[2][1] * p.y + m->m[2][2] * p.z + m->m[2][3]);
+}
+
+/* M d, no translation. */
+static inline Vec3 matrix_dir(const Matrix *m, Vec3 d)
+{
+    return v3(m->m[0][0] * d.x + m->m[0][1] * d.y + m->m[0][2] * d.z,
+              m->m[1][0] * d.x + m->m[1][1] * d.y + m->m[1][2] * d.z,
+              m->m[2][0] * d.x + m->m[2][1] * d.y + m->m[2][2] * d.z);
+}
+
+/* inv^T n (not normalised). */
+static inline Vec3 matrix_normal(const Matrix *inv, Vec3 n)
+{
+    return v3(inv->m[0][0] * n.x + inv->m[1][0] * n.y + inv->m[2][0] * n.z,
+              inv->m[0][1] * n.x + inv->m[1][1] * n.y + inv->m[2][1] * n.z,
+              inv->m[0][2] * n.x + inv->m[1][2] * n.y + inv->m[2][2] * n.z);
+}
 
 void transform_identity(Transform *t);
 /* The elementary transforms; each builds fwd and inv exactly. */
