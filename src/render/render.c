@@ -275,10 +275,20 @@ static void method1_block(Pass *p, RenderCounters *cnt, int blk)
     /* A pixel's current value is its grid value once M1_DONE is set, its
      * centre sample before: no separate array (32 bytes a pixel saved). */
 #define M1_VAL(j) ((p->flags[j] & M1_DONE) ? &p->grid[j] : &p->samples[j])
+    /* The centre samples of the block and of the row above and the column
+     * left of it, as the threshold test sees them, mapped once each (3
+     * pow calls a pixel, not up to 12 through sample_diff).  Index
+     * (y - by0 + 1) * M1_SPAN + (x - bx0 + 1). */
+    enum { M1_SPAN = RENDER_BLOCK + 1 };
+    double cg[M1_SPAN * M1_SPAN][3];
+    for (int y = by0 > p->y0 ? by0 - 1 : by0; y < by1; y++)
+        for (int x = bx0 > p->x0 ? bx0 - 1 : bx0; x < bx1; x++)
+            sample_aa_map(&p->samples[(size_t)y * w + (size_t)x], ig,
+                          cg[(y - by0 + 1) * M1_SPAN + (x - bx0 + 1)]);
     for (int y = by0; y < by1; y++) {
         for (int x = bx0; x < bx1; x++) {
             size_t i = (size_t)y * w + (size_t)x;
-            const Sample *cp = &p->samples[i];
+            const double *cp = cg[(y - by0 + 1) * M1_SPAN + (x - bx0 + 1)];
             bool ss = false;
             for (int k = 0; k < 2; k++) {
                 bool exists = k == 0 ? x > p->x0 : y > p->y0;
@@ -286,8 +296,17 @@ static void method1_block(Pass *p, RenderCounters *cnt, int blk)
                     continue;
                 size_t j = k == 0 ? i - 1 : i - w;
                 bool inside = k == 0 ? x > bx0 : y > by0;
-                const Sample *ref = inside ? M1_VAL(j) : &p->samples[j];
-                if (sample_diff(cp, ref, ig) < thr)
+                /* The neighbour's current value: its grid value once
+                 * supersampled (inside the block only), else its centre. */
+                double gv[3];
+                const double *ref;
+                if (inside && (p->flags[j] & M1_DONE)) {
+                    sample_aa_map(&p->grid[j], ig, gv);
+                    ref = gv;
+                } else {
+                    ref = cg[(y - by0 + 1 - k) * M1_SPAN + (x - bx0 + 1 - (1 - k))];
+                }
+                if (sample_aa_diff(cp, ref) < thr)
                     continue;
                 ss = true;
                 if (inside && !(p->flags[j] & M1_DONE)) {

@@ -174,6 +174,14 @@ double render_metallic_fresnel(double cosang);
 
 /* Sampling passes over one row y, columns [x0, x1) (sample.c). */
 double sample_diff(const Sample *a, const Sample *b, double inv_gamma);
+/* The same test in two steps, for samples compared more than once: the
+ * channels as the threshold test sees them (clipped, ^inv_gamma), then
+ * their difference; sample_aa_diff(map(a), map(b)) == sample_diff(a, b). */
+void sample_aa_map(const Sample *s, double inv_gamma, double out[3]);
+static inline double sample_aa_diff(const double a[3], const double b[3])
+{
+    return fabs(a[0] - b[0]) + fabs(a[1] - b[1]) + fabs(a[2] - b[2]);
+}
 void sample_row_plain(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
                       float *rgba);
 /* Centre samples of row y into row[x0..x1). */

@@ -46,6 +46,13 @@ double sample_diff(const Sample *a, const Sample *b, double inv_gamma)
            fabs(aa_channel(a->b, inv_gamma) - aa_channel(b->b, inv_gamma));
 }
 
+void sample_aa_map(const Sample *s, double inv_gamma, double out[3])
+{
+    out[0] = aa_channel(s->r, inv_gamma);
+    out[1] = aa_channel(s->g, inv_gamma);
+    out[2] = aa_channel(s->b, inv_gamma);
+}
+
 void sample_put(float *rgba, int w, int x, int y, Sample s)
 {
     float *p = rgba + ((size_t)y * (size_t)w + (size_t)x) * 4;
