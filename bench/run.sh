@@ -50,8 +50,20 @@ one() {
         awk '/^Parse Time/ {p=$3} /^Prepare Time/ {q=$3} /^Trace Time/ {t=$3}
              END {printf "%s %s %s ", p, q, t}' "$tmp/log" >"$tmp/phase"
     else
-        set -- $(cd "$dir" && "$R" -o "$tmp/log" 1 povray +I"$scene" +O"$tmp/pov.png" \
-                 +L"$dir" +L"$povinc" "$@" $wt)
+        # POV-Ray sometimes gives up at start ("Timed out waiting for worker
+        # thread startup") on a loaded machine: such a run is tried again,
+        # up to 3 times.
+        args="$*"
+        try=0
+        while :; do
+            : >"$tmp/log"
+            # shellcheck disable=SC2086
+            set -- $(cd "$dir" && "$R" -o "$tmp/log" 1 povray +I"$scene" +O"$tmp/pov.png" \
+                     +L"$dir" +L"$povinc" $args $wt 2>/dev/null)
+            try=$((try + 1))
+            case "$1" in median_ms=*) break ;; esac
+            grep -q 'Timed out waiting for worker thread' "$tmp/log" && [ $try -lt 3 ] || break
+        done
         for k in Parse Bounding Trace; do
             v=$(sed -n "s/.*$k Time:.*(\([0-9.]*\) seconds).*/\1/p" "$tmp/log" | head -n 1)
             printf '%s ' "${v:-0}"
