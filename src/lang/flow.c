@@ -60,13 +60,14 @@ static void run_if(Parser *P, const Token *d, bool cond)
     while (!cond) {
         lang_unread(P);
         int r = lang_skip(P, d, BIT(DIR_ELSE) | BIT(DIR_ELSEIF), 0);
-        lang_advance(P);
-        if (r == DIR_END)
-            return;
-        if (r == DIR_ELSE) {
+        /* The #else frame is opened before the lookahead is read: that
+         * token may be a macro call, whose cursor must not own the frame
+         * (`#if (0) #else M() #end` was "'#if' without matching '#end'"). */
+        if (r == DIR_ELSE)
             push_frame(P, d, FR_IF);
+        lang_advance(P);
+        if (r == DIR_END || r == DIR_ELSE)
             return;
-        }
         cond = parse_value(P) != 0.0; /* #elseif (c) */
     }
     push_frame(P, d, FR_IF);
@@ -172,11 +173,12 @@ static void find_case(Parser *P, const Token *d)
     double sw = P->conds[P->nconds - 1].sw;
     for (;;) {
         int r = lang_skip(P, d, BIT(DIR_CASE) | BIT(DIR_RANGE) | BIT(DIR_ELSE), 0);
-        lang_advance(P);
-        if (r == DIR_END) {
+        /* Closed before the lookahead is read (it may call a macro). */
+        if (r == DIR_END)
             P->nconds--;
+        lang_advance(P);
+        if (r == DIR_END)
             return;
-        }
         if (r == DIR_ELSE)
             return;
         bool match;

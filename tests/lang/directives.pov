@@ -58,3 +58,8 @@ Rec(2)
 #if (defined(Q) & !defined(ZZ)) #debug "defined()\n" #end
 #macro S(A) concat("<", A, ">") #end
 #debug concat(S("x"), S(S("y")), "\n")
+// A macro called right after #else, or right after the #end of a
+// #switch that matched nothing, runs outside that block.
+#macro Say(S) #if (1) #debug S #end #end
+#if (0) #debug "no\n" #else Say("else-macro\n") #end
+#switch (9) #case (1) #debug "no\n" #end Say("after-switch\n")
