@@ -13,6 +13,7 @@ EXPORTER_SCENES = \
 	reference/exporters/freecad_std.switches \
 	reference/exporters/jmol_caffeine.switches \
 	reference/exporters/jmol_pept.switches \
+	reference/exporters/leocad_model.switches \
 	reference/exporters/openbabel_caffeine.switches \
 	reference/exporters/openbabel_caffeine_spf.switches \
 	reference/exporters/openbabel_chloride_cst.switches \

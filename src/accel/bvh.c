@@ -46,6 +46,8 @@ typedef struct Nearest {
     uint32_t best_order;
     unsigned skip;
     bool found;
+    const Object *best_obj; /* the scene object of the best hit */
+    double best_entry;      /* where the ray enters its world box; NAN: not known yet */
     Hit *out;
     HitList hl;
     BvhCounts *counts;
@@ -78,28 +80,80 @@ void bvh_count(BvhCounts *c, const Object *o, int hits)
     c->kind_hits[k] += hits > 0;
 }
 
-/* Intersect one object, keeping its hits that beat the current best (a
- * tie goes to the lower scene index). */
+/* Two hits closer than this, relative to their distance, are one surface
+ * met twice: coincident faces of touching objects (a brick standing on
+ * another), which exporters write through different matrices, so their
+ * distances differ by rounding (~1e-15 relative).  1e-10 is far above that
+ * rounding and far below any gap a scene means (LeoCAD's bricks lifted by
+ * 0.001 in 1 look different in POV-Ray). */
+#define BVH_TIE_REL 1e-10
+
+/* Where the ray enters object o's world box (-infinity for an unbounded
+ * object: it is "entered" before anything else).  Only asked at near ties,
+ * so boxes are not stored for this. */
+static double box_entry(const Ray *r, const Object *o)
+{
+    BBox b = object_world_box(o);
+    if (bbox_is_infinite(&b))
+        return -INFINITY;
+    const double lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
+    const double org[3] = {r->o.x, r->o.y, r->o.z}, d[3] = {r->d.x, r->d.y, r->d.z};
+    double t0 = -INFINITY;
+    for (int a = 0; a < 3; a++) {
+        if (d[a] == 0.0)
+            continue;
+        double tn = ((d[a] > 0.0 ? lo[a] : hi[a]) - org[a]) / d[a];
+        if (tn > t0)
+            t0 = tn;
+    }
+    return t0;
+}
+
+/* Make hit h (of scene object o) the best one. */
+static void near_take(Nearest *s, const Hit *h, const Object *o, uint32_t order, double entry)
+{
+    s->best = h->t;
+    s->best_order = order;
+    s->best_obj = o;
+    s->best_entry = entry;
+    *s->out = *h;
+    s->found = true;
+}
+
+/* Intersect one object, keeping its hits that beat the current best.  At
+ * a near tie (BVH_TIE_REL) the object whose bounding box the ray entered
+ * first wins, as in POV-Ray: a filtering box standing on an opaque one
+ * shows what lies beyond their common face whichever is declared first,
+ * for boxes and meshes alike (scenes/coincident_faces.pov).  Then the
+ * nearer hit, then the lower scene index (POV-Ray's own choice between two
+ * faces entered together is rounding noise: speckle). */
 static void near_try(Nearest *s, const Object *o, uint32_t order)
 {
     if (o->flags & s->skip)
         return;
     s->hl.n = 0;
-    /* Just above `best`, so hits at exactly `best` are reported (the tie
-     * rule): best > 0 is normal, and best * (1 + 2^-52) rounds up to a
-     * larger double (nextafter without the library call). */
-    double lim = s->best < DBL_MAX ? s->best * (1.0 + DBL_EPSILON) : INFINITY;
+    /* Just above `best` by the tie tolerance, so near ties are reported:
+     * best > 0 is normal (tmin > 0). */
+    double lim = s->best < DBL_MAX ? s->best * (1.0 + 2.0 * BVH_TIE_REL) : INFINITY;
     int nh = object_intersect(o, s->r, s->tmin, lim, &s->hl);
     bvh_count(s->counts, o, nh);
     if (nh == 0)
         return;
+    double entry = NAN;
     for (int k = 0; k < s->hl.n; k++) {
-        double t = s->hl.hits[k].t;
-        if (t < s->best || (t == s->best && s->found && order < s->best_order)) {
-            s->best = t;
-            s->best_order = order;
-            *s->out = s->hl.hits[k];
-            s->found = true;
+        const Hit *h = &s->hl.hits[k];
+        double t = h->t;
+        if (s->found && s->best_obj != o && fabs(t - s->best) <= BVH_TIE_REL * s->best) {
+            if (isnan(s->best_entry))
+                s->best_entry = box_entry(s->r, s->best_obj);
+            if (isnan(entry))
+                entry = box_entry(s->r, o);
+            if (entry < s->best_entry ||
+                (entry == s->best_entry &&
+                 (t < s->best || (t == s->best && order < s->best_order))))
+                near_take(s, h, o, order, entry);
+        } else if (t < s->best) {
+            near_take(s, h, o, order, entry);
         }
     }
 }
@@ -109,7 +163,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
 {
     Hit buf[16];
     Nearest s = {.r = r, .tmin = tmin, .best = tmax, .skip = skip_flags, .out = out,
-                 .counts = counts};
+                 .counts = counts, .best_entry = NAN};
     hitlist_init(&s.hl, buf, 16);
     s.hl.skip = skip_flags;
     for (int i = 0; i < b->n_unbounded; i++)

@@ -18,6 +18,7 @@ CONFORMANCE_SCENES = \
 	scenes/camera_ortho_angle.pov \
 	scenes/camera_v31.pov \
 	scenes/checker.pov \
+	scenes/coincident_faces.pov \
 	scenes/colors_inc.pov \
 	scenes/default_csg.pov \
 	scenes/default_finish.pov \

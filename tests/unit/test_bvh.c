@@ -302,8 +302,47 @@ static void small_scenes(void)
     random_scene("1 sphere + plane (tree)", 13, 1, 1, 1, 1);
 }
 
+/* The tie rule at coincident faces: a box standing on a bigger one, a ray
+ * going down through the upper box (started inside it, as a transmitted
+ * ray is).  The upper box's bottom and the lower box's top are met at the
+ * same t; the upper box, whose world box the ray entered first, wins in
+ * both declaration orders, list and tree, also when the lower top is
+ * 1e-13 higher (rounding noise); a real gap of 1e-6 is not a tie. */
+static void coincident_faces(void)
+{
+    const double lifts[3] = {0.0, 1e-13, 1e-6};
+    for (int l = 0; l < 3; l++)
+        for (int order = 0; order < 2; order++)
+            for (int mode = 0; mode < 2; mode++) {
+                Arena a;
+                arena_init(&a);
+                Object *up = box_new(&a, v3(-1, 0, -1), v3(1, 1, 1));
+                Object *low = box_new(&a, v3(-2, -1, -2), v3(2, lifts[l], 2));
+                object_prepare(up);
+                object_prepare(low);
+                Object *objs[2] = {order ? low : up, order ? up : low};
+                Bvh b;
+                Hit h;
+                BvhCounts t = {0};
+                bool built = bvh_build(&b, objs, 2, 1, mode ? BVH_FORCE_TREE : BVH_AUTO);
+                Ray r = {v3(0.3, 0.5, 0.2), v3_norm(v3(0.1, -1, 0.05))};
+                bool found = built && bvh_nearest(&b, &r, 1e-9, DBL_MAX, 0, &h, &t);
+                const Object *want = l < 2 ? up : low;
+                char what[160];
+                snprintf(what, sizeof what,
+                         "coincident faces (lift %g, %s first, %s): %s box hit", lifts[l],
+                         order ? "lower" : "upper", mode ? "tree" : "auto",
+                         want == up ? "upper" : "lower");
+                check(found && h.obj == want, what);
+                if (built)
+                    bvh_free(&b);
+                arena_free(&a);
+            }
+}
+
 int main(void)
 {
+    coincident_faces();
     small_scenes();
     degenerate_scenes();
     random_scene("spheres", 1, 500, 1, 0, 1);
