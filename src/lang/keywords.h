@@ -79,6 +79,7 @@
     K(AREA_ILLUMINATION, "area_illumination") K(MEDIA_INTERACTION, "media_interaction") \
     K(MEDIA_ATTENUATION, "media_attenuation") K(QUADRIC, "quadric") \
     /* patterns, colour maps, sky_sphere, fog (issue 7) */ \
+    K(AGATE, "agate") K(AGATE_TURB, "agate_turb") \
     K(BOZO, "bozo") K(COLOR_MAP, "color_map") K(COLOUR_MAP, "colour_map") \
     K(DISTANCE, "distance") K(FOG, "fog") K(FOG_ALT, "fog_alt") \
     K(FOG_OFFSET, "fog_offset") K(FOG_TYPE, "fog_type") K(FREQUENCY, "frequency") \
@@ -120,7 +121,7 @@
 /* POV-Ray words not implemented yet: met anywhere, they give "'union' is
  * not supported yet" instead of a confusing syntax error. */
 #define PT_UNSUPPORTED(X) \
-    X("agate") X("aperture") \
+    X("aperture") \
     X("average") X("blob") X("blur_samples") \
     X("boxed") X("brick") X("bump_map") X("bumps") \
     X("confidence") X("crackle") \

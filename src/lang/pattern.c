@@ -1,6 +1,6 @@
 /* pattern.c — lang stage: the pattern part of a pigment block: the pattern
  * keywords (gradient, marble, wood, onion, radial, leopard, spiral1, bozo,
- * spotted, granite), colour maps and pigment maps (also as identifiers),
+ * spotted, granite, agate), colour maps and pigment maps (also as identifiers),
  * and the pattern modifiers (frequency, phase, wave shapes, turbulence).
  * The renderer's side is src/render/pattern.c. */
 #include <stdio.h>
@@ -23,6 +23,7 @@ static void pattern_defaults(Pigment *p, PatternKind k)
     p->turb.octaves = 6;
     p->turb.omega = 0.5;
     p->turb.lambda = 2.0;
+    p->agate_turb = 1.0;
 }
 
 bool pat_parse_kind(Parser *P, Pigment *p)
@@ -39,6 +40,7 @@ bool pat_parse_kind(Parser *P, Pigment *p)
     case TOK_SPIRAL1: k = PAT_SPIRAL1; break;
     case TOK_BOZO: case TOK_SPOTTED: k = PAT_BOZO; break;
     case TOK_GRANITE: k = PAT_GRANITE; break;
+    case TOK_AGATE: k = PAT_AGATE; break;
     default: return false;
     }
     lang_advance(P);
@@ -200,6 +202,12 @@ bool pat_parse_modifier(Parser *P, Pigment *p)
     case TOK_COLOR_MAP: case TOK_COLOUR_MAP: case TOK_PIGMENT_MAP:
         need_pattern(P, p, &kw);
         p->map = pat_parse_map(P);
+        return true;
+    case TOK_AGATE_TURB:
+        if (p->kind != PIG_PATTERN || p->pattern != PAT_AGATE) /* POV-Ray's rule */
+            lang_error(P, "'agate_turb' needs the agate pattern before it in the pigment");
+        lang_advance(P);
+        p->agate_turb = expr_float(P);
         return true;
     case TOK_FREQUENCY: case TOK_PHASE: case TOK_OCTAVES: case TOK_OMEGA: case TOK_LAMBDA:
     case TOK_TURBULENCE: case TOK_RAMP_WAVE: case TOK_TRIANGLE_WAVE: case TOK_SINE_WAVE:

@@ -142,3 +142,27 @@ Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
     }
     return v3(sum.x * t->amount.x, sum.y * t->amount.y, sum.z * t->amount.z);
 }
+
+/* agate's turbulence, measured through agate_turb .01 and .02 (small
+ * enough to stay on one side of a band; z recovered by inverting the band
+ * function of pattern.c over 40,000 points of the plane z = 0; linear in
+ * agate_turb): values in [0, 2.3], mean 1.234, quartiles 1.005 and 1.478.
+ * Modelled as an affine map of a 1/f sum S of this noise over
+ * AGATE_OCTAVES octaves (mean 1.012 there, quartiles 0.927 and 1.096), fitted
+ * to that mean and inter-quartile range; POV-Ray's own sum is not
+ * reproduced (see scenes/pattern_agate.bound). */
+#define AGATE_OCTAVES 6
+#define AGATE_MEAN 1.234   /* POV-Ray's mean */
+#define AGATE_S_MEAN 1.012 /* mean of S over the same points */
+#define AGATE_SPREAD 2.78  /* POV-Ray's quartile range over S's */
+
+double pattern_agate_turbulence(Vec3 p)
+{
+    double sum = 0.0, w = 1.0;
+    for (int i = 0; i < AGATE_OCTAVES; i++) {
+        sum += w * pattern_noise(p);
+        p = v3_scale(p, 2.0);
+        w *= 0.5;
+    }
+    return AGATE_MEAN + AGATE_SPREAD * (sum - AGATE_S_MEAN);
+}

@@ -11,6 +11,14 @@
  * then show one colour instead of rounding noise, the side POV-Ray shows. */
 #define CHECKER_SNAP_REL 1e-9
 
+/* agate (measured with agate_turb 0 on a line along z, 16-bit linear):
+ * ((1 + sin(2 pi AGATE_FREQ z)) / 2) ^ AGATE_POWER, bands across z; the
+ * exponent fits to 1e-3 at every phase (.7697 to .7703 at u = .09, .20,
+ * .76).  agate_turb T moves z by T times agate's own turbulence
+ * (noise.c). */
+#define AGATE_FREQ 1.1
+#define AGATE_POWER 0.77
+
 /* Octaves of the 1/f noise sum of granite. */
 #define GRANITE_OCTAVES 6
 /* Base frequency of granite's noise (its grain is finer than bozo's). */
@@ -64,6 +72,10 @@ double pattern_raw(const Pigment *pg, Vec3 p)
             w *= 0.5;
         }
         return fmin(1.0, sum);
+    }
+    case PAT_AGATE: {
+        double z = p.z + pg->agate_turb * pattern_agate_turbulence(p);
+        return pow(0.5 * (1.0 + sin(2.0 * M_PI * AGATE_FREQ * z)), AGATE_POWER);
     }
     }
     return 0.0;
@@ -158,9 +170,23 @@ static const MapEntry radial_entries[] = {
 };
 static const BlendMap radial_map = {4, false, radial_entries};
 
+/* agate: white to <.95,.75,.5> at .5, <.9,.7,.5> to <.9,.7,.4> at .6, then
+ * <1,.7,.4> down to <.6,.3,0> at 1 (steps at .5 and .6; measured along z,
+ * every entry within 1e-4 of a straight piece). */
+static const MapEntry agate_entries[] = {
+    {0.0, {1, 1, 1, 0, 0}, NULL},
+    {0.5, {0.95, 0.75, 0.5, 0, 0}, NULL},
+    {0.5, {0.9, 0.7, 0.5, 0, 0}, NULL},
+    {0.6, {0.9, 0.7, 0.4, 0, 0}, NULL},
+    {0.6, {1.0, 0.7, 0.4, 0, 0}, NULL},
+    {1.0, {0.6, 0.3, 0.0, 0, 0}, NULL},
+};
+static const BlendMap agate_map = {6, false, agate_entries};
+
 const BlendMap *pattern_default_map(PatternKind k)
 {
     switch (k) {
+    case PAT_AGATE: return &agate_map;
     case PAT_MARBLE: return &marble_map;
     case PAT_WOOD: return &wood_map;
     case PAT_RADIAL: return &radial_map;

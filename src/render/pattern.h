@@ -37,6 +37,8 @@ const BlendMap *pattern_default_map(PatternKind k);
 double pattern_noise(Vec3 p);
 /* Vector noise, each component in about [-1, 1], zero on the lattice. */
 Vec3 pattern_noise_vector(Vec3 p);
+/* agate's built-in turbulence: a scalar >= 0 (mean about 1.23). */
+double pattern_agate_turbulence(Vec3 p);
 /* Displacement of point p by turbulence t (zero when t->amount is zero). */
 Vec3 pattern_turbulence(const Turbulence *t, Vec3 p);
 

@@ -96,7 +96,7 @@ typedef struct ImageMap {
  * one's definition). */
 typedef enum PatternKind {
     PAT_GRADIENT, PAT_MARBLE, PAT_WOOD, PAT_ONION, PAT_RADIAL, PAT_LEOPARD,
-    PAT_SPIRAL1, PAT_BOZO, PAT_GRANITE
+    PAT_SPIRAL1, PAT_BOZO, PAT_GRANITE, PAT_AGATE
 } PatternKind;
 
 /* How the pattern value is shaped before the map lookup. */
@@ -147,6 +147,7 @@ typedef struct Pigment {
     int arms;                 /* PAT_SPIRAL1 */
     bool uv_mapping;          /* evaluated at the hit's surface (u, v, 0) */
     const ImageMap *image;    /* PIG_IMAGE */
+    double agate_turb;        /* PAT_AGATE: weight of its turbulence, default 1 */
     double frequency, phase;  /* value * frequency + phase, wrapped; defaults 1, 0 */
     WaveKind wave;
     const BlendMap *map;      /* NULL: the pattern's built-in map */

@@ -39,6 +39,8 @@ CONFORMANCE_SCENES = \
 	scenes/max_trace_level.pov \
 	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
+	scenes/pattern_agate.pov \
+	scenes/pattern_agate_turb.pov \
 	scenes/pattern_default_maps.pov \
 	scenes/pattern_gradient.pov \
 	scenes/pattern_noise.pov \

@@ -86,6 +86,45 @@ static void test_patterns(void)
     checkf(pattern_wave(WAVE_RAMP, 0.3), 0.3, "ramp wave");
 }
 
+/* agate: the band function and the built-in map, values measured on
+ * POV-Ray renders (16-bit linear): with agate_turb 0 the plane z = 0 is
+ * uniformly 0.58641 (= .5^.77), the bands repeat every 1/1.1 along z
+ * (minima 90.909 pixels apart at 0.01 units per pixel) and x, y do not
+ * matter; the map is white at 0, <.9,.7,.45> at .55, <.8,.5,.2> at .8. */
+static void test_agate(void)
+{
+    Pigment a = pat(PAT_AGATE);
+    a.agate_turb = 0.0;
+    check(fabs(pattern_value(&a, v3(3, -2, 0)) - 0.58641) < 2e-5, "agate, agate_turb 0, z = 0");
+    checkf(pattern_value(&a, v3(0, 0, 0.25 / 1.1)), 1.0, "agate band top at z = .25/1.1");
+    checkf(pattern_value(&a, v3(0, 0, -0.25 / 1.1)), 0.0, "agate band bottom at z = -.25/1.1");
+    checkf(pattern_value(&a, v3(7, 9, 0.1 + 1 / 1.1)), pattern_value(&a, v3(0, 0, 0.1)),
+           "agate period 1/1.1 along z, x and y ignored");
+    const BlendMap *m = pattern_default_map(PAT_AGATE);
+    Colour c = pattern_map_colour(m, 0.55, v3(0, 0, 0));
+    check(near(c.r, 0.9) && near(c.g, 0.7) && near(c.b, 0.45), "agate map at .55");
+    c = pattern_map_colour(m, 0.8, v3(0, 0, 0));
+    check(near(c.r, 0.8) && near(c.g, 0.5) && near(c.b, 0.2), "agate map at .8");
+    c = pattern_map_colour(m, 0.0, v3(0, 0, 0));
+    check(near(c.r, 1) && near(c.g, 1) && near(c.b, 1), "agate map at 0");
+    /* Its turbulence: POV-Ray's displacement has mean 1.234 and quartiles
+     * 1.005 / 1.478 over the plane z = 0, 8 x 8 units. */
+    double sum = 0.0;
+    int n = 0, below = 0;
+    for (int i = 0; i < 100; i++)
+        for (int j = 0; j < 100; j++) {
+            double t = pattern_agate_turbulence(v3(-4 + 0.08 * i, -4 + 0.08 * j, 0));
+            sum += t;
+            below += t < 1.005;
+            n++;
+        }
+    check(fabs(sum / n - 1.234) < 0.15, "agate turbulence mean near POV-Ray's 1.234");
+    check(below > n / 8 && below < n * 3 / 8, "agate turbulence: about a quarter below 1.005");
+    a.agate_turb = 1.0;
+    check(pattern_value(&a, v3(0.3, 0.2, 0)) != pattern_value(&a, v3(1.3, 0.2, 0)),
+          "agate_turb 1: x matters");
+}
+
 static void test_maps(void)
 {
     /* The manual's example: red .1, yellow .3, blue .6, green .6, cyan .8. */
@@ -209,6 +248,7 @@ static void test_atmos(void)
 int main(void)
 {
     test_patterns();
+    test_agate();
     test_maps();
     test_noise();
     test_atmos();
