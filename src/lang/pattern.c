@@ -112,12 +112,10 @@ const BlendMap *pat_parse_map(Parser *P)
     while (P->tok.kind == '[') {
         Token eopen = P->tok;
         lang_advance(P);
-        Token at = P->tok;
         double v0 = expr_float(P);
         lang_accept(P, ',');
         if (!pigments && float_starts(P)) {
             /* [v0 v1 colour0 colour1]: two entries. */
-            Token at1 = P->tok;
             double v1 = expr_float(P);
             lang_accept(P, ',');
             Colour c0 = expr_colour(P);
@@ -126,24 +124,12 @@ const BlendMap *pat_parse_map(Parser *P)
             if (n + 2 > BLEND_MAP_MAX)
                 lang_error_at(P, &eopen, PT_ERR_PARSE, "a %s has at most %d entries", what,
                               BLEND_MAP_MAX);
-            if ((n > 0 && v0 < tmp[n - 1].at))
-                lang_error_at(P, &at, PT_ERR_PARSE,
-                              "%s entries must be in increasing order (%g after %g)", what, v0,
-                              tmp[n - 1].at);
-            if (v1 < v0)
-                lang_error_at(P, &at1, PT_ERR_PARSE,
-                              "%s entries must be in increasing order (%g after %g)", what, v1,
-                              v0);
             tmp[n++] = (MapEntry){v0, c0, NULL};
             tmp[n++] = (MapEntry){v1, c1, NULL};
         } else {
             if (n + 1 > BLEND_MAP_MAX)
                 lang_error_at(P, &eopen, PT_ERR_PARSE, "a %s has at most %d entries", what,
                               BLEND_MAP_MAX);
-            if (n > 0 && v0 < tmp[n - 1].at)
-                lang_error_at(P, &at, PT_ERR_PARSE,
-                              "%s entries must be in increasing order (%g after %g)", what, v0,
-                              tmp[n - 1].at);
             MapEntry e = {v0, {0, 0, 0, 0, 0}, NULL};
             if (pigments)
                 e.pigment = map_pigment(P);

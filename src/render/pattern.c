@@ -115,14 +115,20 @@ static Colour entry_colour(const MapEntry *e, Vec3 p)
     return e->pigment ? pattern_pigment_eval(e->pigment, p) : e->colour;
 }
 
-/* Below the first entry: the first; from entry i-1 up to (not including)
- * entry i: the blend of the two; at or above the last: the last.  Equal
- * values make a step: the later entry wins at the value itself. */
+/* Below the first entry: the first; at or above the last: the last;
+ * otherwise the blend of entries i-1 and i for the first i whose value is
+ * above v.  Equal values make a step: the later entry wins at the value
+ * itself.  POV-Ray accepts entries out of order (woods.inc has .95 before
+ * .90) and looks them up by these rules, in this order (measured:
+ * scenes/colour_map_unordered.pov); all earlier entries are then <= v, so
+ * the blend fraction lies in [0, 1). */
 Colour pattern_map_colour(const BlendMap *m, double v, Vec3 p)
 {
     const MapEntry *e = m->e;
     if (m->n == 1 || v < e[0].at)
         return entry_colour(&e[0], p);
+    if (v >= e[m->n - 1].at)
+        return entry_colour(&e[m->n - 1], p);
     for (int i = 1; i < m->n; i++) {
         if (v < e[i].at) {
             double f = (v - e[i - 1].at) / (e[i].at - e[i - 1].at);

@@ -112,8 +112,9 @@ typedef struct MapEntry {
     const struct Pigment *pigment;
 } MapEntry;
 
-/* A colour map or a pigment map: 1..BLEND_MAP_MAX entries, `at`
- * non-decreasing.  Immutable once built; shared by pointer. */
+/* A colour map or a pigment map: 1..BLEND_MAP_MAX entries, in the order
+ * given (POV-Ray accepts values out of order; see pattern_map_colour).
+ * Immutable once built; shared by pointer. */
 #define BLEND_MAP_MAX 256
 typedef struct BlendMap {
     int n;

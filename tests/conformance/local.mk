@@ -20,6 +20,7 @@ CONFORMANCE_SCENES = \
 	scenes/checker.pov \
 	scenes/coincident_faces.pov \
 	scenes/colors_inc.pov \
+	scenes/colour_map_unordered.pov \
 	scenes/default_csg.pov \
 	scenes/default_finish.pov \
 	scenes/expressions.pov \

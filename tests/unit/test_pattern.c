@@ -135,6 +135,19 @@ static void test_maps(void)
     };
     BlendMap m = {5, false, e};
     Vec3 p = v3(0, 0, 0);
+    /* Out of order, as POV-Ray renders it (16-bit reads of a gradient x
+     * strip): black 0, white .5, red .7, blue .6 gives white-to-red
+     * (g .875) at .525 and blue from .6 on; black 0, white .5, red .3,
+     * blue 1 gives grey .91 at .455 and red-to-blue (r .707) at .505. */
+    const MapEntry u1[] = {{0, {0, 0, 0, 0, 0}, NULL}, {0.5, {1, 1, 1, 0, 0}, NULL},
+                           {0.7, {1, 0, 0, 0, 0}, NULL}, {0.6, {0, 0, 1, 0, 0}, NULL}};
+    const MapEntry u2[] = {{0, {0, 0, 0, 0, 0}, NULL}, {0.5, {1, 1, 1, 0, 0}, NULL},
+                           {0.3, {1, 0, 0, 0, 0}, NULL}, {1.0, {0, 0, 1, 0, 0}, NULL}};
+    BlendMap mu1 = {4, false, u1}, mu2 = {4, false, u2};
+    check(fabs(pattern_map_colour(&mu1, 0.525, p).g - 0.875) < 1e-3, "unordered map: .525");
+    check(pattern_map_colour(&mu1, 0.605, p).b == 1.0, "unordered map: blue from .6 on");
+    check(fabs(pattern_map_colour(&mu2, 0.455, p).g - 0.91) < 1e-3, "unordered map: .455");
+    check(fabs(pattern_map_colour(&mu2, 0.505, p).r - 0.707) < 1e-3, "unordered map: .505");
     Colour c = pattern_map_colour(&m, 0.05, p);
     check(c.r == 1 && c.g == 0 && c.b == 0, "below the first entry: the first colour");
     c = pattern_map_colour(&m, 0.2, p);
