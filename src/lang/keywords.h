@@ -13,7 +13,7 @@
     K(ATAN, "atan") K(ATAN2, "atan2") K(BACKGROUND, "background") K(BLUE, "blue") \
     K(BOX, "box") K(BRILLIANCE, "brilliance") K(CAMERA, "camera") K(CEIL, "ceil") \
     K(CHECKER, "checker") K(CLOCK, "clock") K(COLOR, "color") K(COLOUR, "colour") \
-    K(CONSERVE_ENERGY, "conserve_energy") K(COS, "cos") K(DEGREES, "degrees") \
+    K(CONSERVE_ENERGY, "conserve_energy") K(COS, "cos") K(CRAND, "crand") K(DEGREES, "degrees") \
     K(DIFFUSE, "diffuse") K(DIRECTION, "direction") \
     K(DOUBLE_ILLUMINATE, "double_illuminate") K(EMISSION, "emission") K(EXP, "exp") \
     K(FADE_DISTANCE, "fade_distance") K(FADE_POWER, "fade_power") K(FALLOFF, "falloff") \
@@ -125,7 +125,7 @@
     X("average") X("blob") X("blur_samples") \
     X("boxed") X("brick") X("bump_map") X("bumps") \
     X("confidence") X("crackle") \
-    X("crand") X("cubic") X("cylindrical") \
+    X("cubic") X("cylindrical") \
     X("dents") \
     X("fisheye") \
     X("focal_point") \

@@ -207,7 +207,7 @@ static void parse_reflection(Parser *P, Finish *f)
 /* FINISH = 'finish' '{' [ FINISH_IDENT ] { FINISH_ITEM } '}'
  * FINISH_ITEM = ambient COLOUR | emission COLOUR | diffuse F | brilliance F
  *   | phong F | phong_size F | specular F | roughness F | REFLECTION
- *   | metallic [F] | conserve_energy [BOOL] */
+ *   | metallic [F] | conserve_energy [BOOL] | crand F */
 Finish *tex_parse_finish(Parser *P)
 {
     lang_expect(P, TOK_FINISH);
@@ -250,6 +250,7 @@ Finish *tex_parse_finish(Parser *P)
         case TOK_CONSERVE_ENERGY:
             f->conserve_energy = expr_starts(P) ? expr_float(P) != 0.0 : true;
             break;
+        case TOK_CRAND: f->crand = expr_float(P); break;
         default:
             P->tok = P->prev; /* report at the offending token */
             unexpected(P, "finish");

@@ -22,6 +22,7 @@
 #include "render/render.h"
 
 #include <float.h>
+#include <stdint.h>
 #include <string.h>
 
 bool render_nearest(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
@@ -65,6 +66,26 @@ static bool media_cross(MediumStack *m, const Interior *in)
     return true;
 }
 
+/* A number in [0, 1) that looks random from one surface point (and light)
+ * to the next but is the same on every run: crand's noise.  POV-Ray draws
+ * a new random number each time (its renders with crand differ from run to
+ * run); a hash of the point keeps povtrace deterministic.  splitmix64's
+ * finaliser (S. Vigna) over the bits of the coordinates. */
+static double crand_unit(Vec3 p, int light)
+{
+    const double c[3] = {p.x, p.y, p.z};
+    uint64_t h = (uint64_t)(light + 1) * 0x9e3779b97f4a7c15u;
+    for (int i = 0; i < 3; i++) {
+        uint64_t b;
+        memcpy(&b, &c[i], sizeof b);
+        h ^= b + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
+        h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9u;
+        h = (h ^ (h >> 27)) * 0x94d049bb133111ebu;
+        h ^= h >> 31;
+    }
+    return (double)(h >> 11) * (1.0 / 9007199254740992.0);
+}
+
 /* Local illumination at a point: ambient/diffuse part (scaled later by the
  * opacity) and highlight part, separately. */
 static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish *fn, Colour pc,
@@ -101,6 +122,12 @@ static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish 
             continue;
         if (fn->diffuse != 0.0) {
             double k = fn->diffuse * (fn->brilliance == 1.0 ? nl : pow(nl, fn->brilliance));
+            /* crand (measured, one parallel light, 10,000 pixels): the
+             * diffuse factor loses crand * U, U uniform in [0, 1), not
+             * scaled by the angle and not clamped (crand .5 on diffuse .9
+             * at 60 degrees goes below the ambient level). */
+            if (fn->crand != 0.0)
+                k -= fn->crand * crand_unit(p, i);
             diff = rgb_add(diff, rgb_scale(rgb_mul(lc, prgb), k));
         }
         /* Shadowless lights cause no highlights (manual 3.4.4.1.6; measured:

@@ -179,6 +179,7 @@ typedef struct Finish {
     double metallic_amount;
     bool reflect_metallic;
     bool conserve_energy;
+    double crand;       /* graininess: random darkening of diffuse light; default 0 */
 } Finish;
 
 typedef struct Interior {

@@ -26,6 +26,7 @@ CONFORMANCE_SCENES = \
 	scenes/expressions.pov \
 	scenes/filter_unversioned.pov \
 	scenes/filtered_shadows.pov \
+	scenes/finish_crand.pov \
 	scenes/fog.pov \
 	scenes/fog_ground.pov \
 	scenes/gamma_36.pov \
