@@ -62,9 +62,17 @@ for scene in "$@"; do
     if render_pov "$name" $extra; then
         # POV-Ray stamps the render time into the PNG: keep the committed
         # file unless its pixels changed.
+        # scenes/NAME.random: POV-Ray's render is random (crand), so two
+        # renders differ; its first non-comment line is the percentage of
+        # pixels (off by more than 2/255) two renders may differ in.
+        rnd="$(dirname "$scene")/$name.random"
         if [ -f "$here/$name.png" ] &&
             idiff "$here/$name.png" "$work/$name.png" >/dev/null 2>&1; then
             echo "same  $name  ($base $extra)"
+        elif [ -f "$here/$name.png" ] && [ -f "$rnd" ] &&
+            idiff -fail 0.0098 -failpercent "$(grep -v '^#' "$rnd" | head -n 1)" \
+                "$here/$name.png" "$work/$name.png" 2>&1 | grep -q -x -E 'PASS|WARNING'; then
+            echo "same  $name  (random: within scenes/$name.random)  ($base $extra)"
         elif [ $check = yes ]; then
             echo "STALE $name: reference/$name.png is not POV-Ray's render of scenes/$name.pov"
             status=1
