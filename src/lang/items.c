@@ -410,7 +410,19 @@ Value item_parse_rvalue(Parser *P)
         v.p.fin = tex_parse_finish(P);
     } else if (k == TOK_TEXTURE) {
         v.kind = VAL_TEXTURE;
+        P->tex_decl_depth++;
         v.p.tex = tex_parse_texture(P);
+        /* Layered: `texture {...} texture {...}`, the last one on top. */
+        while (P->tok.kind == TOK_TEXTURE) {
+            Token at = P->tok;
+            Texture *top = tex_parse_texture(P);
+            tex_defer(P, top, &at, "layered textures");
+            v.p.tex = top;
+        }
+        P->tex_decl_depth--;
+    } else if (k == TOK_MATERIAL) {
+        v.kind = VAL_MATERIAL;
+        v.p.mat = tex_parse_material(P);
     } else if (k == TOK_INTERIOR) {
         v.kind = VAL_INTERIOR;
         v.p.inr = tex_parse_interior(P);

@@ -79,7 +79,7 @@
     K(AREA_ILLUMINATION, "area_illumination") K(MEDIA_INTERACTION, "media_interaction") \
     K(MEDIA_ATTENUATION, "media_attenuation") K(QUADRIC, "quadric") \
     /* patterns, colour maps, sky_sphere, fog (issue 7) */ \
-    K(AGATE, "agate") K(AGATE_TURB, "agate_turb") \
+    K(AGATE, "agate") K(AGATE_TURB, "agate_turb") K(MATERIAL, "material") K(NORMAL, "normal") \
     K(BOZO, "bozo") K(COLOR_MAP, "color_map") K(COLOUR_MAP, "colour_map") \
     K(DISTANCE, "distance") K(FOG, "fog") K(FOG_ALT, "fog_alt") \
     K(FOG_OFFSET, "fog_offset") K(FOG_TYPE, "fog_type") K(FREQUENCY, "frequency") \
@@ -132,9 +132,9 @@
     X("height_field") X("hexagon") X("interior_texture") \
     X("irid") X("isosurface") \
     X("julia_fractal") X("lathe") X("lemon") \
-    X("looks_like") X("mandel") X("material") X("material_map") \
+    X("looks_like") X("mandel") X("material_map") \
     X("media") \
-    X("normal") X("normal_map") \
+    X("normal_map") \
     X("omnimax") X("ovus") X("panoramic") \
     X("parametric") X("photons") X("planar") X("poly") \
     X("prism") X("projected_through") X("quartic") \

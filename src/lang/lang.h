@@ -71,8 +71,15 @@ typedef enum ValKind {
     VAL_NONE, VAL_FLOAT, VAL_VECTOR, VAL_COLOUR, VAL_STRING, VAL_OBJECT,
     VAL_PIGMENT, VAL_FINISH, VAL_TEXTURE, VAL_INTERIOR, VAL_TRANSFORM,
     VAL_CAMERA, VAL_MACRO, VAL_ARRAY, VAL_FUNCTION,
-    VAL_MAP /* a color_map or pigment_map */
+    VAL_MAP, /* a color_map or pigment_map */
+    VAL_MATERIAL
 } ValKind;
+
+/* material { texture interior }: what an object takes from it. */
+typedef struct Material {
+    Texture *tex;     /* NULL: none given */
+    Interior *inr;    /* NULL: none given */
+} Material;
 
 struct Macro;
 struct Array;
@@ -102,6 +109,7 @@ typedef struct Value {
         struct Array *arr;
         struct PtFunc *fn;
         const BlendMap *map;
+        Material *mat;
     } p;
 } Value;
 
@@ -248,6 +256,8 @@ typedef struct Parser {
     size_t nmarks, capmarks;   /* ... (hash table in the parse arena) */
     const Pigment *last_mark;  /* ... the one returned last */
     Finish *last_finish;       /* the finish stored last (shared when repeated) */
+    struct TexNote *tex_notes; /* textures holding what is not rendered (material.c) */
+    int tex_decl_depth;        /* > 0: parsing a texture or material declaration */
     bool have_pending;         /* expr: the next primary is `pending` ... */
     Num pending;               /* ... (an array element already parsed) */
 } Parser;
@@ -471,6 +481,21 @@ Pigment *tex_transform_pigment(Parser *P, const Pigment *p, const Transform *t);
 /* Parse the items of a pigment up to (not including) the closing token:
  * what a pigment_map entry holds.  `block` names it in messages. */
 Pigment *tex_parse_pigment_body(Parser *P, const char *block);
+
+/* ---- material.c: materials; textures holding what is not rendered yet --------- */
+
+Material *tex_parse_material(Parser *P); /* at 'material' */
+/* Note that texture t holds `what` (written at `at`); the first note stays. */
+void tex_defer(Parser *P, const Texture *t, const Token *at, const char *what);
+/* Where t's noted feature was written, or NULL. */
+const Token *tex_note_of(Parser *P, const Texture *t);
+/* Texture `to`, made from `from`, holds what `from` holds. */
+void tex_inherit_note(Parser *P, const Texture *to, const Texture *from);
+/* Refuse (an error at `use`) a texture put on an object that holds a
+ * feature not rendered yet; nothing while a declaration is parsed. */
+void tex_check_usable(Parser *P, const Texture *t, const Token *use);
+/* At 'normal' in texture t: read the block, keep nothing, note it on t. */
+void tex_skip_normal(Parser *P, Texture *t);
 
 /* ---- pattern.c: patterns, colour and pigment maps ---------------------------- */
 

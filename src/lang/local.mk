@@ -6,4 +6,4 @@ libpovtrace_a_SOURCES += src/lang/keywords.h src/lang/lang.h src/lang/diag.c \
 libpovtrace_a_SOURCES += src/lang/flow.c src/lang/macro.c src/lang/dirio.c \
 	src/lang/builtin.c src/lang/array.c src/lang/func.h src/lang/func.c \
 	src/lang/funcparse.c src/lang/pattern.c src/lang/atmos.c \
-	src/lang/radsettings.c src/lang/compact.c src/lang/imagemap.c
+	src/lang/radsettings.c src/lang/compact.c src/lang/imagemap.c src/lang/material.c

@@ -67,7 +67,7 @@ static void set_pigment(Parser *P, Object *o)
     o->texture = t;
 }
 
-/* MODIFIER = PIGMENT | FINISH | TEXTURE | INTERIOR | TRANSFORM_ITEM
+/* MODIFIER = PIGMENT | FINISH | TEXTURE | INTERIOR | MATERIAL | TRANSFORM_ITEM
  *          | no_shadow | no_image | no_reflection | no_radiosity | double_illuminate
  *          | hollow [BOOL] | inverse
  *          | open | sturm | clipped_by {...} | bounded_by {...}  (shapes.c) */
@@ -86,6 +86,18 @@ static bool parse_modifier(Parser *P, Object **op)
         return true;
     }
     case TOK_TEXTURE: o->texture = tex_parse_texture(P); return true;
+    case TOK_MATERIAL: {
+        Token use = P->tok;
+        Material *m = tex_parse_material(P);
+        if (m->tex) {
+            tex_check_usable(P, m->tex, &use);
+            o->texture = m->tex;
+        }
+        if (m->inr)
+            o->interior = m->inr;
+        return true;
+    }
+    case TOK_NORMAL: lang_error(P, "'normal' is not supported yet");
     case TOK_INTERIOR: o->interior = tex_parse_interior(P); return true;
     case TOK_NO_SHADOW: (*op)->flags |= OBJ_NO_SHADOW; break;
     case TOK_NO_IMAGE: (*op)->flags |= OBJ_NO_IMAGE; break;

@@ -20,6 +20,7 @@ const char *sym_kind_name(ValKind k)
     case VAL_TEXTURE: return "texture";
     case VAL_INTERIOR: return "interior";
     case VAL_MAP: return "map";
+    case VAL_MATERIAL: return "material";
     case VAL_TRANSFORM: return "transform";
     case VAL_CAMERA: return "camera";
     case VAL_MACRO: return "macro";

@@ -271,7 +271,9 @@ static void bake(Parser *P, Texture *t)
 }
 
 /* TEXTURE = 'texture' '{' [ TEXTURE_IDENT ]
- *           { PIGMENT | FINISH | TRANSFORM_ITEM | 'uv_mapping' } '}' */
+ *           { PIGMENT | FINISH | NORMAL | TRANSFORM_ITEM | 'uv_mapping' } '}'
+ * (a NORMAL block is read and noted, material.c; the texture is refused
+ * where it is used outside a declaration) */
 Texture *tex_parse_texture(Parser *P)
 {
     lang_expect(P, TOK_TEXTURE);
@@ -280,8 +282,10 @@ Texture *tex_parse_texture(Parser *P)
     lang_enter(P);
     Texture *t = lang_alloc(P, sizeof *t);
     const Value *id = ident_of_kind(P, VAL_TEXTURE);
+    Token use = P->tok;
     if (id) {
         *t = *id->p.tex;
+        tex_inherit_note(P, t, id->p.tex);
         lang_advance(P);
     } else {
         *t = texture_default;
@@ -302,6 +306,8 @@ Texture *tex_parse_texture(Parser *P)
                 *t = (Texture){.pigment = tex_copy_pigment(P, &w), .finish = f};
         } else if (P->tok.kind == TOK_FINISH) {
             tex_set_finish(P, t, tex_parse_finish(P));
+        } else if (P->tok.kind == TOK_NORMAL) {
+            tex_skip_normal(P, t);
         } else if (xform_parse_item(P, &x)) {
             /* (a compact texture's solid colour is the same everywhere) */
             if (!texture_is_rgb(t))
@@ -324,6 +330,7 @@ Texture *tex_parse_texture(Parser *P)
         c->uv_mapping = true;
         t->pigment = c;
     }
+    tex_check_usable(P, t, &use);
     return t;
 }
 

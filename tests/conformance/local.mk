@@ -38,6 +38,7 @@ CONFORMANCE_SCENES = \
 	scenes/light_area_jitter.pov \
 	scenes/light_parallel.pov \
 	scenes/light_spot.pov \
+	scenes/material.pov \
 	scenes/max_trace_level.pov \
 	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
