@@ -14,12 +14,15 @@ EXPORTER_SCENES = \
 	reference/exporters/jmol_caffeine.switches \
 	reference/exporters/jmol_pept.switches \
 	reference/exporters/leocad_model.switches \
+	reference/exporters/mayavi_contours.switches \
 	reference/exporters/openbabel_caffeine.switches \
 	reference/exporters/openbabel_caffeine_spf.switches \
 	reference/exporters/openbabel_chloride_cst.switches \
+	reference/exporters/paraview_shapes.switches \
 	reference/exporters/pymol_pept_sticks.switches \
 	reference/exporters/pymol_pept_surface.switches \
 	reference/exporters/rasmol_pept_bs.switches \
+	reference/exporters/rasmol_pept_spacefill.switches \
 	reference/exporters/vtk_actors.switches \
 	reference/exporters/vtk_iso.switches
 TESTS += $(EXPORTER_SCENES)
