@@ -10,6 +10,7 @@ SWITCHES_LOG_COMPILER = $(TEST_TIMEOUT) env POVTRACE=$(abs_top_builddir)/povtrac
 EXPORTER_SCENES = \
 	reference/exporters/ase_benzene.switches \
 	reference/exporters/ase_slab.switches \
+	reference/exporters/freecad_radiosity.switches \
 	reference/exporters/freecad_std.switches \
 	reference/exporters/jmol_caffeine.switches \
 	reference/exporters/jmol_pept.switches \

@@ -84,9 +84,9 @@ void rad_parse_settings(Parser *P, const Token *kw)
         Token it = P->tok;
         if (it.kind == '}')
             break;
-        /* `normal` and `media` are not supported elsewhere yet: here they
-         * are the two switches of the block. */
-        if (it.kind == TOK_UNSUPPORTED && strcmp(it.str, "normal") == 0) {
+        /* `normal` (a keyword since normal blocks are read) and `media`
+         * (not supported elsewhere yet) are the two switches of the block. */
+        if (it.kind == TOK_NORMAL) {
             lang_advance(P);
             r->normal = rad_bool(P);
             continue;
