@@ -358,6 +358,8 @@ bool radiosity_pass_end(RadCache *c)
             c->cap = cap;
         }
         for (int j = 0; j < c->njobs; j++) {
+            if (c->jobs[j].n == 0)
+                continue; /* its list may be NULL: memcpy must not see it */
             memcpy(c->e + c->n, c->jobs[j].e, (size_t)c->jobs[j].n * sizeof *c->e);
             c->n += c->jobs[j].n;
         }
