@@ -10,3 +10,4 @@ check_PROGRAMS += tests/unit/test_raybox
 tests_unit_test_raybox_SOURCES = tests/unit/test_raybox.c
 tests_unit_test_raybox_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_raybox
+EXTRA_DIST += tests/unit/check.h

@@ -8,16 +8,7 @@
 
 #include "scene/scene.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static int cmp_hit(const void *a, const void *b)
 {

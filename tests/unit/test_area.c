@@ -10,16 +10,7 @@
 
 #include "render/render.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static int close_to(double a, double b) { return fabs(a - b) < 1e-12; }
 

@@ -10,16 +10,7 @@
 #include "scene/arena.h"
 #include "util/alloc.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static int all_zero(const unsigned char *p, size_t n)
 {

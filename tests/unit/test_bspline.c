@@ -12,16 +12,7 @@
 #include "shapes/bicubic.h"
 #include "shapes/bspline.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static unsigned long long rng = 88172645463325252ull;
 static double rnd(void)

@@ -11,16 +11,7 @@
 #include "image/imread.h"
 #include "render/pattern.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static void expect_rgb(Colour c, double r, double g, double b, const char *what)
 {

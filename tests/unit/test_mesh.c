@@ -11,16 +11,7 @@
 #include "shapes/mesh.h"
 #include "shapes/polytri.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static unsigned long long rng = 2463534242ull;
 static double rnd(void)

@@ -11,16 +11,7 @@
 #include "scene/scene.h"
 #include "shapes/polytri.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static bool near(double a, double b, double e) { return fabs(a - b) <= e; }
 

@@ -9,16 +9,7 @@
 #include "scene/scene.h"
 #include "shapes/shapes.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 int main(void)
 {

@@ -13,16 +13,7 @@
 #include "povtrace.h"
 #include "render/radiosity.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static void test_directions(int n)
 {

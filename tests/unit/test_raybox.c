@@ -7,16 +7,7 @@
 
 #include "math/raybox.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 /* Both variants on the box lo..hi; they must agree, and give `want`. */
 static void both(Vec3 o, Vec3 d, Vec3 lo, Vec3 hi, double t0, double t1, int want,

@@ -13,16 +13,7 @@
 #include "scene/ptscene.h"
 #include "scene/scene.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 /* |a - b| within float rounding of the buffer. */
 static int close_to(double a, double b) { return fabs(a - b) <= 1e-6 * fmax(1.0, fabs(b)); }

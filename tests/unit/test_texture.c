@@ -12,16 +12,7 @@
 #include "povtrace.h"
 #include "scene/ptscene.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 static PtScene *parse(const char *src)
 {

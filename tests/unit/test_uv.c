@@ -13,16 +13,7 @@
 #include "shapes/mesh.h"
 #include "shapes/shapes.h"
 
-static int failures, checks;
-
-static void check(int ok, const char *what)
-{
-    checks++;
-    if (!ok) {
-        failures++;
-        printf("FAIL: %s\n", what);
-    }
-}
+#include "check.h"
 
 /* (u, v) where the ray from o along d first meets object ob; false if it
  * misses. */
