@@ -55,6 +55,13 @@ enum {
 /* Receives each message as it is met; `text` is valid during the call. */
 typedef void (*PtMessageFn)(void *ctx, int kind, const char *text);
 
+/* A Declare=NAME=VALUE setting: a float identifier the scene finds
+ * already declared (global), as if by #declare before its first line. */
+typedef struct PtDeclare {
+    const char *name;
+    double value;
+} PtDeclare;
+
 /* Render options.  pt_options_default() gives POV-Ray 3.7's defaults. */
 typedef struct PtOptions {
     int width, height;          /* +W +H                      (default 320x240) */
@@ -94,6 +101,11 @@ typedef struct PtOptions {
      * needs no ';' and a camera's negative up with look_at stays a
      * vertical flip. */
     double language_version;
+    /* Declare= settings, declared in this order before parsing; a name
+     * that is a reserved word or a built-in (pi, sphere...) is left alone,
+     * as POV-Ray does.  Owned by the caller; must outlive parse calls. */
+    const PtDeclare *declares;
+    int n_declares;
 } PtOptions;
 
 typedef struct PtScene PtScene;   /* opaque: a parsed, ready-to-render scene */

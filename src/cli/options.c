@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,7 +24,7 @@ typedef enum Key {
     K_OUT_TYPE, K_OUT_ALPHA, K_BITS, K_LIBPATH, K_DISPLAY, K_VERBOSE,
     K_PAUSE, K_QUALITY, K_CLOCK, K_FILE_GAMMA, K_DISPLAY_GAMMA,
     K_START_ROW, K_END_ROW, K_START_COL, K_END_COL, K_OUT_TO_FILE,
-    K_VERSION, K_IGNORE_BOOL, K_IGNORE_VALUE
+    K_VERSION, K_DECLARE, K_IGNORE_BOOL, K_IGNORE_VALUE
 } Key;
 
 /* Language versions +MV / Version= accepts (POV-Ray's own range). */
@@ -63,6 +64,7 @@ static const struct {
     {"End_Column", K_END_COL},
     {"Output_To_File", K_OUT_TO_FILE},
     {"Version", K_VERSION},
+    {"Declare", K_DECLARE},
     /* Accepted for compatibility, no effect in povtrace (doc/cli.md). */
     {"Warning_Level", K_IGNORE_VALUE},
     {"Render_Block_Size", K_IGNORE_VALUE},
@@ -150,9 +152,14 @@ void cli_options_free(CliOptions *o)
     for (int i = 0; i < o->n_lib_paths; i++)
         pt_free(o->lib_paths[i]);
     pt_free(o->lib_paths);
+    for (int i = 0; i < o->n_declares; i++)
+        pt_free((char *)o->declares[i].name);
+    pt_free(o->declares);
     o->input = o->output = NULL;
     o->lib_paths = NULL;
     o->n_lib_paths = 0;
+    o->declares = NULL;
+    o->n_declares = 0;
 }
 
 static char *dup_str(const char *s)
@@ -266,6 +273,51 @@ static int add_lib_path(CliOptions *o, const char *v, char *err, size_t n)
     }
     o->lib_paths = grown;
     o->lib_paths[o->n_lib_paths++] = d;
+    return 0;
+}
+
+/* Contract: record Declare=NAME=VALUE (v is "NAME=VALUE").  As in POV-Ray
+ * 3.7 (measured): without '=' or with nothing after it nothing is
+ * declared; the first setting of a name wins over later ones; the value
+ * is a float (hexadecimal, inf and nan as strtod reads them) and a quoted
+ * string is refused.  POV-Ray reads only the number at the start of the
+ * value ("1+2" is 1, "abc" is 0); povtrace refuses such a value instead
+ * of guessing.  Returns 0 or 1 with err filled. */
+static int add_declare(CliOptions *o, const char *v, char *err, size_t n)
+{
+    const char *eq = strchr(v, '=');
+    if (!eq || !eq[1])
+        return 0;
+    size_t len = (size_t)(eq - v);
+    bool ident = len > 0 && (isalpha((unsigned char)v[0]) || v[0] == '_');
+    for (size_t k = 1; ident && k < len; k++)
+        ident = isalnum((unsigned char)v[k]) || v[k] == '_';
+    if (!ident)
+        return fail(err, n, "Declare=%s: '%.*s' is not an identifier", v, (int)len, v);
+    const char *val = eq + 1;
+    if (val[0] == '"')
+        return fail(err, n, "Declare=%s: only a float can be declared", v);
+    char *end;
+    double d = strtod(val, &end);
+    while (*end == ' ' || *end == '\t')
+        end++;
+    if (end == val || *end)
+        return fail(err, n, "bad value '%s' for Declare=%.*s (a float is needed)", val,
+                    (int)len, v);
+    for (int i = 0; i < o->n_declares; i++)
+        if (strlen(o->declares[i].name) == len && strncmp(o->declares[i].name, v, len) == 0)
+            return 0;
+    char *name = pt_malloc(len + 1);
+    PtDeclare *grown = name ? pt_realloc(o->declares, sizeof *grown * (size_t)(o->n_declares + 1))
+                            : NULL;
+    if (!grown) {
+        pt_free(name);
+        return fail(err, n, "out of memory");
+    }
+    memcpy(name, v, len);
+    name[len] = '\0';
+    o->declares = grown;
+    o->declares[o->n_declares++] = (PtDeclare){.name = name, .value = d};
     return 0;
 }
 
@@ -448,6 +500,8 @@ static int apply(CliOptions *o, Key key, int sign, const char *value,
           : key == K_START_COL ? &o->start_col
                                : &o->end_col) = d;
         return 0;
+    case K_DECLARE:
+        return add_declare(o, value, err, n);
     case K_IGNORE_BOOL:
         if (!is_switch && !parse_bool(value, &b))
             BAD();

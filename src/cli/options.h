@@ -19,6 +19,8 @@ typedef struct CliOptions {
     int output_to_file;   /* Output_To_File (-F turns it off)               */
     char **lib_paths;     /* Library_Path / +L, in order                    */
     int n_lib_paths;
+    PtDeclare *declares;  /* Declare=NAME=VALUE, first of each name kept    */
+    int n_declares;
     /* Render window as given: value > 1 (or an integer) is a 1-based pixel
      * number, a decimal in [0,1] a fraction; < 0 = not given. */
     double start_row, end_row, start_col, end_col;
@@ -50,7 +52,8 @@ int cli_parse_ini_file(CliOptions *o, const char *path, char *err,
                        size_t errlen);
 
 /* After parsing: resolve the render window against width/height, point
- * pt.library_paths at lib_paths, check consistency.  Returns 0 or 1. */
+ * pt.library_paths at lib_paths and pt.declares at declares, check
+ * consistency.  Returns 0 or 1. */
 int cli_options_finish(CliOptions *o, char *err, size_t errlen);
 
 /* The output file path POV-Ray would use (see doc/cli.md), malloc'd, or

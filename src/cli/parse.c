@@ -288,6 +288,8 @@ int cli_options_finish(CliOptions *o, char *err, size_t n)
     PtOptions *p = &o->pt;
     p->library_paths = (const char *const *)o->lib_paths;
     p->n_library_paths = o->n_lib_paths;
+    p->declares = o->declares;
+    p->n_declares = o->n_declares;
     if (o->show_help || o->show_version)
         return 0;
     if (!o->input)

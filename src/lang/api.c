@@ -30,6 +30,23 @@ static void release(Parser *P)
     arena_free(&P->tmp);
 }
 
+/* The Declare= settings of `opt`, bound as global floats.  Reserved
+ * words keep their meaning (measured: POV-Ray 3.7 with Declare=pi=3 still
+ * has pi = 3.14159...). */
+static void declare_settings(Parser *P, const PtOptions *opt)
+{
+    for (int i = 0; opt && i < opt->n_declares; i++) {
+        const PtDeclare *d = &opt->declares[i];
+        Intern *name = lang_intern(P, d->name, strlen(d->name));
+        if (name->kind != TOK_IDENT)
+            continue;
+        Value v = {.kind = VAL_FLOAT};
+        v.num.dim = 1;
+        v.num.v[0] = d->value;
+        sym_define(P, name, &v, true);
+    }
+}
+
 /* Parse `text` (or the file `name` when text is NULL) into a new scene. */
 static int parse(const char *name, const char *text, size_t len, const PtOptions *opt,
                  PtScene **out, PtError *err)
@@ -64,6 +81,7 @@ static int parse(const char *name, const char *text, size_t len, const PtOptions
     if (opt && opt->language_version > 0)
         s->globals.version = opt->language_version;
     lang_intern_keywords(P);
+    declare_settings(P, opt);
     int f = lang_lex_file(P, name, text, len, NULL);
     lang_stream_push(P, f);
     lang_advance(P);

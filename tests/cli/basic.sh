@@ -24,4 +24,21 @@ check_err "povtrace: error: bad value 'abc' for +Wabc" +Wabc x.pov
 check_err "povtrace: error: unknown option '--frob'" --frob
 check_err "povtrace: error: no input file (give +Iscene.pov or scene.pov; --help lists the options)" +W10
 check_err "povtrace: error: cannot read INI file '$TMP/none.ini': No such file or directory" "$TMP/none.ini"
+check_err "povtrace: error: bad value 'x' for Declare=V (a float is needed)" Declare=V=x x.pov
+
+# Declare=NAME=VALUE on the command line and in an INI file: the scene sees
+# a float already declared; the first setting of a name wins; reserved
+# words keep their meaning (POV-Ray 3.7's behaviour, measured).
+cat >"$TMP/d.pov" <<'POV'
+#version 3.7;
+#ifdef (V) #debug concat("V=", str(V, 0, 2), "\n") #end
+#ifdef (W) #debug concat("W=", str(W, 0, 2), "\n") #end
+#debug concat("pi=", str(pi, 0, 2), "\n")
+POV
+printf 'Declare=W=-2.5\nDeclare=V=9\nInput_File_Name=%s\n' "$TMP/d.pov" >"$TMP/d.ini"
+run "$PT" -F Declare=V=4 Declare=V=3 Declare=pi=3 "$TMP/d.ini"
+if [ $rc -eq 0 ] && grep -qx 'V=4.00' "$TMP/err" && grep -qx 'W=-2.50' "$TMP/err" &&
+   grep -qx 'pi=3.14' "$TMP/err"; then
+    ok "Declare= from the command line and an INI file"
+else bad "Declare=: rc $rc, stderr '$(cat "$TMP/err")'"; fi
 finish

@@ -337,8 +337,56 @@ static void test_output_names(void)
     }
 }
 
+/* Declare=NAME=VALUE, from INI text and as command-line arguments, with
+ * POV-Ray 3.7's rules (measured: first of a name wins, nothing declared
+ * without a value). */
+static void test_declare(void)
+{
+    CliOptions o;
+    char err[CLI_ERR_MAX];
+    const char *ini = "Declare=A=2.5\n"
+                      "Declare=B=0x10 ; comment\n"
+                      "Declare=A=7\n"
+                      "Declare=C=\n"
+                      "Declare=D\n"
+                      "declare=_e1=-1e3\n"
+                      "Input_File_Name=x.pov\n";
+    cli_options_init(&o);
+    CHECK(cli_parse_ini_text(&o, ini, "d.ini", err, sizeof err) == 0, "declare ini: %s", err);
+    CHECK(o.n_declares == 3, "three names declared: %d", o.n_declares);
+    CHECK(o.n_declares == 3 && strcmp(o.declares[0].name, "A") == 0 &&
+              o.declares[0].value == 2.5,
+          "first Declare=A wins");
+    CHECK(o.n_declares == 3 && strcmp(o.declares[1].name, "B") == 0 &&
+              o.declares[1].value == 16.0,
+          "hexadecimal value");
+    CHECK(o.n_declares == 3 && strcmp(o.declares[2].name, "_e1") == 0 &&
+              o.declares[2].value == -1000.0,
+          "key case-insensitive, name kept");
+    CHECK(cli_options_finish(&o, err, sizeof err) == 0 && o.pt.n_declares == 3 &&
+              o.pt.declares == o.declares,
+          "finish hands the declares to the library");
+    cli_options_free(&o);
+
+    const char *bad[][2] = {
+        {"Declare=V=abc", "bad value 'abc' for Declare=V (a float is needed)"},
+        {"Declare=V=1+2", "bad value '1+2' for Declare=V (a float is needed)"},
+        {"Declare=2x=1", "Declare=2x=1: '2x' is not an identifier"},
+        {"Declare==1", "Declare==1: '' is not an identifier"},
+        {"Declare=V=\"s\"", "Declare=V=\"s\": only a float can be declared"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char *argv[] = {"povtrace", (char *)bad[i][0], NULL};
+        cli_options_init(&o);
+        int rc = cli_parse_args(&o, 2, argv, err, sizeof err);
+        CHECK(rc == 1 && strcmp(err, bad[i][1]) == 0, "%s: rc %d, '%s'", bad[i][0], rc, err);
+        cli_options_free(&o);
+    }
+}
+
 int main(void)
 {
+    test_declare();
     test_switches();
     test_errors();
     test_ini_and_long();
