@@ -96,61 +96,109 @@ static double half_area(const float lo[3], const float hi[3])
     return dx * dy + dy * dz + dz * dx;
 }
 
-typedef struct Bin {
-    float lo[3], hi[3];
-    uint32_t n;
-} Bin;
-
-static void bin_empty(Bin *b)
+/* Four floats, of which the build uses lanes 0-2 (x, y, z); lane 3 holds
+ * whatever the load brought along and is never read.  SSE where the
+ * compiler targets it (every x86-64), plain C otherwise; both give the
+ * same bits (min, max, add, sub, mul of single floats). */
+#if defined(__SSE2__)
+#include <emmintrin.h>
+typedef __m128 F4;
+static inline F4 f4_load(const float *p) { return _mm_loadu_ps(p); }
+static inline void f4_store(float *p, F4 a) { _mm_storeu_ps(p, a); }
+static inline F4 f4_set1(float v) { return _mm_set1_ps(v); }
+static inline F4 f4_min(F4 a, F4 b) { return _mm_min_ps(a, b); }
+static inline F4 f4_max(F4 a, F4 b) { return _mm_max_ps(a, b); }
+static inline F4 f4_add(F4 a, F4 b) { return _mm_add_ps(a, b); }
+static inline F4 f4_sub(F4 a, F4 b) { return _mm_sub_ps(a, b); }
+static inline F4 f4_mul(F4 a, F4 b) { return _mm_mul_ps(a, b); }
+/* Truncation toward zero of each lane (lanes are in [0, BVH_BINS)). */
+static inline void f4_trunc(F4 a, int32_t k[4]) { _mm_storeu_si128((__m128i *)k, _mm_cvttps_epi32(a)); }
+#else
+typedef struct F4 {
+    float v[4];
+} F4;
+static inline F4 f4_load(const float *p) { F4 r = {{p[0], p[1], p[2], p[3]}}; return r; }
+static inline void f4_store(float *p, F4 a) { memcpy(p, a.v, sizeof a.v); }
+static inline F4 f4_set1(float v) { F4 r = {{v, v, v, v}}; return r; }
+#define F4_LANES(expr) do { for (int l_ = 0; l_ < 4; l_++) r.v[l_] = (expr); } while (0)
+static inline F4 f4_min(F4 a, F4 b) { F4 r; F4_LANES(a.v[l_] < b.v[l_] ? a.v[l_] : b.v[l_]); return r; }
+static inline F4 f4_max(F4 a, F4 b) { F4 r; F4_LANES(a.v[l_] > b.v[l_] ? a.v[l_] : b.v[l_]); return r; }
+static inline F4 f4_add(F4 a, F4 b) { F4 r; F4_LANES(a.v[l_] + b.v[l_]); return r; }
+static inline F4 f4_sub(F4 a, F4 b) { F4 r; F4_LANES(a.v[l_] - b.v[l_]); return r; }
+static inline F4 f4_mul(F4 a, F4 b) { F4 r; F4_LANES(a.v[l_] * b.v[l_]); return r; }
+static inline void f4_trunc(F4 a, int32_t k[4])
 {
-    for (int a = 0; a < 3; a++) {
-        b->lo[a] = INFINITY;
-        b->hi[a] = -INFINITY;
-    }
-    b->n = 0;
+    for (int l = 0; l < 3; l++) /* lane 3 may be any bits: not converted */
+        k[l] = (int32_t)a.v[l];
+    k[3] = 0;
+}
+#endif
+
+/* A reference's box as two F4s: lo in lanes 0-2 of ref->b[0..3], hi in
+ * lanes 0-2 of ref->b[3..6] (the 28-byte record is read in two overlapping
+ * loads; lane 3 is hi.x and the index). */
+static inline F4 ref_lo(const PrimRef *r) { return f4_load(r->b); }
+static inline F4 ref_hi(const PrimRef *r) { return f4_load(r->b + 3); }
+
+/* The bounds of a set of boxes. */
+typedef struct Box4 {
+    F4 lo, hi;
+} Box4;
+
+static void box4_empty(Box4 *b)
+{
+    b->lo = f4_set1(INFINITY);
+    b->hi = f4_set1(-INFINITY);
 }
 
-/* Grow bin b by box bx (6 floats: lo, hi).  Plain comparisons, not
- * fminf/fmaxf: boxes here are never NaN, and these inline. */
-static inline void bin_add(Bin *b, const float *bx)
+static inline void box4_add(Box4 *b, F4 lo, F4 hi)
 {
-    for (int a = 0; a < 3; a++) {
-        b->lo[a] = bx[a] < b->lo[a] ? bx[a] : b->lo[a];
-        b->hi[a] = bx[3 + a] > b->hi[a] ? bx[3 + a] : b->hi[a];
-    }
+    b->lo = f4_min(b->lo, lo);
+    b->hi = f4_max(b->hi, hi);
 }
 
-/* Box and centroid bounds of a range of references. */
+static double box4_half_area(const Box4 *b)
+{
+    float lo[4], hi[4];
+    f4_store(lo, b->lo);
+    f4_store(hi, b->hi);
+    return half_area(lo, hi);
+}
+
+/* Box and centroid bounds of a range of references.  Centroids are kept
+ * doubled (lo + hi: one add, no multiply), in binning and partitioning
+ * alike. */
 typedef struct Range {
-    Bin box;
-    float cmin[3], cmax[3];
+    Box4 box, cen;
 } Range;
 
 static void range_empty(Range *r)
 {
-    bin_empty(&r->box);
-    for (int a = 0; a < 3; a++) {
-        r->cmin[a] = INFINITY;
-        r->cmax[a] = -INFINITY;
-    }
+    box4_empty(&r->box);
+    box4_empty(&r->cen);
 }
 
-static inline void range_add(Range *r, const float *bx)
+static inline void range_add(Range *r, F4 lo, F4 hi)
 {
-    bin_add(&r->box, bx);
-    for (int a = 0; a < 3; a++) {
-        float c = 0.5f * (bx[a] + bx[3 + a]);
-        r->cmin[a] = c < r->cmin[a] ? c : r->cmin[a];
-        r->cmax[a] = c > r->cmax[a] ? c : r->cmax[a];
-    }
+    box4_add(&r->box, lo, hi);
+    F4 c = f4_add(lo, hi);
+    box4_add(&r->cen, c, c);
 }
 
-/* Bin of box bx along axis a: the same float arithmetic in binning and in
- * partitioning, so both agree on every reference. */
-static inline int bin_of(const float *bx, int a, float cmin, float scale, int nbins)
+/* Binning parameters of one node: bin k of axis a holds the doubled
+ * centroids c with trunc(clamp((c - cmin) * scale, 0, top)) = k. */
+typedef struct Binning {
+    F4 cmin, scale, top;
+    int nbins;
+} Binning;
+
+/* The bins of box (lo, hi) along the three axes, in k[0..2].  Binning and
+ * partitioning both call this, so they agree on every reference. */
+static inline void bins_of(const Binning *bn, F4 lo, F4 hi, int32_t k[4])
 {
-    int k = (int)((0.5f * (bx[a] + bx[3 + a]) - cmin) * scale);
-    return k < 0 ? 0 : k >= nbins ? nbins - 1 : k;
+    F4 t = f4_mul(f4_sub(f4_add(lo, hi), bn->cmin), bn->scale);
+    t = f4_min(f4_max(t, f4_set1(0.0f)), bn->top);
+    f4_trunc(t, k);
 }
 
 typedef struct Job {
@@ -171,54 +219,75 @@ static void *job_main(void *arg)
     return NULL;
 }
 
-/* Best binned SAH split of ref[lo, hi) (bounds rg): sets *axis (-1 if no
- * axis has a spread of centroids), *split (first bin of the right side),
- * scale[] and returns the cost sum(area * count) of the two sides. */
-static double sah_split(const Build *bd, uint32_t lo, uint32_t hi, const Range *rg, int nbins,
-                        int *axis, int *split, float scale[3])
+/* Set up the binning of a node with centroid bounds cen and nbins bins:
+ * axes whose centroids do not spread get scale 0 (every reference in bin
+ * 0; the sweep skips them). */
+static void binning_init(Binning *bn, const Box4 *cen, int nbins)
 {
-    Bin bins[3][BVH_BINS];
+    float lo[4], hi[4], sc[4] = {0, 0, 0, 0};
+    f4_store(lo, cen->lo);
+    f4_store(hi, cen->hi);
+    for (int a = 0; a < 3; a++) {
+        float ext = hi[a] - lo[a];
+        sc[a] = ext > 0.0f && isfinite(ext) ? (float)(nbins * (1.0 - 1e-6) / ext) : 0.0f;
+    }
+    lo[3] = 0.0f;
+    bn->cmin = f4_load(lo);
+    bn->scale = f4_load(sc);
+    bn->top = f4_set1((float)(nbins - 1));
+    bn->nbins = nbins;
+}
+
+/* Best binned SAH split of ref[lo, hi) under binning bn: sets *axis (-1
+ * if no axis has a spread of centroids) and *split (first bin of the
+ * right side), and returns the cost sum(area * count) of the two sides. */
+static double sah_split(const Build *bd, uint32_t lo, uint32_t hi, const Binning *bn, int *axis,
+                        int *split)
+{
+    Box4 bins[3][BVH_BINS];
+    uint32_t cnt[3][BVH_BINS];
+    int nbins = bn->nbins;
+    float sc[4];
+    f4_store(sc, bn->scale);
+    for (int a = 0; a < 3; a++)
+        for (int k = 0; k < nbins; k++) {
+            box4_empty(&bins[a][k]);
+            cnt[a][k] = 0;
+        }
+    for (uint32_t i = lo; i < hi; i++) {
+        F4 l = ref_lo(&bd->ref[i]), h = ref_hi(&bd->ref[i]);
+        int32_t k[4];
+        bins_of(bn, l, h, k);
+        for (int a = 0; a < 3; a++) {
+            box4_add(&bins[a][k[a]], l, h);
+            cnt[a][k[a]]++;
+        }
+    }
     double best = INFINITY;
     *axis = -1;
     for (int a = 0; a < 3; a++) {
-        float ext = rg->cmax[a] - rg->cmin[a];
-        scale[a] = ext > 0.0f && isfinite(ext) ? (float)(nbins * (1.0 - 1e-6) / ext) : 0.0f;
-        for (int k = 0; k < nbins; k++)
-            bin_empty(&bins[a][k]);
-    }
-    for (uint32_t i = lo; i < hi; i++) {
-        const float *bx = bd->ref[i].b;
-        for (int a = 0; a < 3; a++) {
-            if (scale[a] == 0.0f)
-                continue;
-            Bin *bn = &bins[a][bin_of(bx, a, rg->cmin[a], scale[a], nbins)];
-            bin_add(bn, bx);
-            bn->n++;
-        }
-    }
-    for (int a = 0; a < 3; a++) {
-        if (scale[a] == 0.0f)
+        if (sc[a] == 0.0f)
             continue;
         /* Sweep from the right for the right-side areas, then from the left. */
         double rarea[BVH_BINS];
         uint32_t rn[BVH_BINS];
-        Bin acc;
-        bin_empty(&acc);
-        uint32_t cnt = 0;
+        Box4 acc;
+        box4_empty(&acc);
+        uint32_t c = 0;
         for (int k = nbins - 1; k > 0; k--) {
-            bin_add(&acc, bins[a][k].lo); /* lo, hi adjacent: 6 floats */
-            cnt += bins[a][k].n;
-            rarea[k] = cnt ? half_area(acc.lo, acc.hi) : 0.0;
-            rn[k] = cnt;
+            box4_add(&acc, bins[a][k].lo, bins[a][k].hi);
+            c += cnt[a][k];
+            rarea[k] = c ? box4_half_area(&acc) : 0.0;
+            rn[k] = c;
         }
-        bin_empty(&acc);
-        cnt = 0;
+        box4_empty(&acc);
+        c = 0;
         for (int k = 0; k < nbins - 1; k++) {
-            bin_add(&acc, bins[a][k].lo);
-            cnt += bins[a][k].n;
-            if (cnt == 0 || rn[k + 1] == 0)
+            box4_add(&acc, bins[a][k].lo, bins[a][k].hi);
+            c += cnt[a][k];
+            if (c == 0 || rn[k + 1] == 0)
                 continue;
-            double cost = half_area(acc.lo, acc.hi) * cnt + rarea[k + 1] * rn[k + 1];
+            double cost = box4_half_area(&acc) * c + rarea[k + 1] * rn[k + 1];
             if (cost < best) {
                 best = cost;
                 *axis = a;
@@ -237,8 +306,11 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
 {
     BvhNode *nd = &bd->nodes[node];
     uint32_t n = hi - lo;
-    memcpy(nd->b[0], rg->box.lo, sizeof rg->box.lo);
-    memcpy(nd->b[1], rg->box.hi, sizeof rg->box.hi);
+    float blo[4], bhi[4];
+    f4_store(blo, rg->box.lo);
+    f4_store(bhi, rg->box.hi);
+    memcpy(nd->b[0], blo, sizeof nd->b[0]);
+    memcpy(nd->b[1], bhi, sizeof nd->b[1]);
     nd->first = lo;
     nd->count = (uint16_t)n;
     nd->axis = 0;
@@ -252,13 +324,13 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
             costly = (bd->ref[i].idx & REF_COSTLY) != 0;
     if (n <= BVH_TRIVIAL_LEAF && !(costly && n > 1))
         return;
-    int nbins = n < 4 * (BVH_BINS - 4) ? 4 + (int)n / 4 : BVH_BINS;
+    Binning bn;
+    binning_init(&bn, &rg->cen, n < 4 * (BVH_BINS - 4) ? 4 + (int)n / 4 : BVH_BINS);
     int axis = -1, split = 0;
-    float scale[3];
     double cost = INFINITY;
     if (depth < BVH_MEDIAN_DEPTH)
-        cost = sah_split(bd, lo, hi, rg, nbins, &axis, &split, scale);
-    double area = half_area(rg->box.lo, rg->box.hi);
+        cost = sah_split(bd, lo, hi, &bn, &axis, &split);
+    double area = half_area(blo, bhi);
     if (n <= BVH_MAX_LEAF && !costly) {
         double sc = axis < 0 ? INFINITY : BVH_COST_NODE + BVH_COST_OBJ * cost / fmax(area, DBL_MIN);
         if (!(area > 0.0) || n * BVH_COST_OBJ <= sc)
@@ -273,29 +345,37 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
         /* Each reference is examined once: kept on the left, or swapped to
          * the right end (the one swapped in is examined next). */
         uint32_t i = lo, j = hi;
+        Range l = sub[0], r = sub[1]; /* locals: kept in registers */
         while (i < j) {
-            const float *bx = bd->ref[i].b;
-            if (bin_of(bx, axis, rg->cmin[axis], scale[axis], nbins) < split) {
-                range_add(&sub[0], bx);
+            F4 bl = ref_lo(&bd->ref[i]), bh = ref_hi(&bd->ref[i]);
+            int32_t k[4];
+            bins_of(&bn, bl, bh, k);
+            if (k[axis] < split) {
+                range_add(&l, bl, bh);
                 i++;
             } else {
                 PrimRef t = bd->ref[i];
                 bd->ref[i] = bd->ref[--j];
                 bd->ref[j] = t;
-                range_add(&sub[1], bd->ref[j].b);
+                range_add(&r, bl, bh);
             }
         }
+        sub[0] = l;
+        sub[1] = r;
         mid = i;
     } else {
         /* No spread (or the median depth): halve by count along the widest
          * centroid axis, order within it left as it is. */
+        float clo[4], chi[4];
+        f4_store(clo, rg->cen.lo);
+        f4_store(chi, rg->cen.hi);
         axis = 0;
         for (int a = 1; a < 3; a++)
-            if (rg->cmax[a] - rg->cmin[a] > rg->cmax[axis] - rg->cmin[axis])
+            if (chi[a] - clo[a] > chi[axis] - clo[axis])
                 axis = a;
         mid = lo + n / 2;
         for (uint32_t i = lo; i < hi; i++)
-            range_add(&sub[i >= mid], bd->ref[i].b);
+            range_add(&sub[i >= mid], ref_lo(&bd->ref[i]), ref_hi(&bd->ref[i]));
     }
     uint32_t c = atomic_fetch_add(&bd->used, 2);
     nd->first = c;
@@ -340,6 +420,25 @@ static void build_sub(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const 
     build_node(bd, node, lo, hi, rg, depth);
     if (hi - lo <= BVH_RELEASE_REFS && parent_n > BVH_RELEASE_REFS)
         refs_release(bd, lo, hi);
+}
+
+/* Transparent huge pages for the part of [p, p + n) on 2 MiB boundaries:
+ * the node array of 10^6 spheres is ~38 MB written once in build order,
+ * and taking its page faults 4 KiB at a time was an eighth of the build's
+ * time on this VM (perf: the first store to each node page).  Advice only:
+ * without huge pages the array works the same. */
+#define BVH_HUGE_PAGE (2u * 1024 * 1024)
+static void advise_huge(void *p, size_t n)
+{
+#ifdef MADV_HUGEPAGE
+    uintptr_t a = ((uintptr_t)p + BVH_HUGE_PAGE - 1) & ~(uintptr_t)(BVH_HUGE_PAGE - 1);
+    uintptr_t e = ((uintptr_t)p + n) & ~(uintptr_t)(BVH_HUGE_PAGE - 1);
+    if (e > a)
+        (void)madvise((void *)a, e - a, MADV_HUGEPAGE);
+#else
+    (void)p;
+    (void)n;
+#endif
 }
 
 /* An object the tree can hold: a finite, non-empty, NaN-free world box.
@@ -420,6 +519,8 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
         b->unb_order = pt_malloc((size_t)nu * sizeof *b->unb_order);
     }
     bd.nodes = b->nodes;
+    if (b->nodes)
+        advise_huge(b->nodes, (size_t)(2 * nb) * sizeof *b->nodes);
     if (!b->nodes || !b->order || (nu && (!b->unbounded || !b->unb_order))) {
         pt_free(bd.ref);
         bvh_free(b);
@@ -436,7 +537,7 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     Range all;
     range_empty(&all);
     for (int i = 0; i < nb; i++)
-        range_add(&all, bd.ref[i].b);
+        range_add(&all, ref_lo(&bd.ref[i]), ref_hi(&bd.ref[i]));
     bd.order = b->order;
     long pg = sysconf(_SC_PAGESIZE);
     bd.page = pg > 0 ? (size_t)pg : 4096;
