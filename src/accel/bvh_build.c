@@ -238,30 +238,72 @@ static void binning_init(Binning *bn, const Box4 *cen, int nbins)
     bn->nbins = nbins;
 }
 
-/* Best binned SAH split of ref[lo, hi) under binning bn: sets *axis (-1
- * if no axis has a spread of centroids) and *split (first bin of the
- * right side), and returns the cost sum(area * count) of the two sides. */
-static double sah_split(const Build *bd, uint32_t lo, uint32_t hi, const Binning *bn, int *axis,
-                        int *split)
-{
-    Box4 bins[3][BVH_BINS];
+/* The bins of one node along the three axes: bounds and counts. */
+typedef struct Bins {
+    Box4 box[3][BVH_BINS];
     uint32_t cnt[3][BVH_BINS];
-    int nbins = bn->nbins;
-    float sc[4];
-    f4_store(sc, bn->scale);
+} Bins;
+
+typedef struct BinJob {
+    const Build *bd;
+    uint32_t lo, hi;
+    const Binning *bn;
+    Bins out;
+} BinJob;
+
+/* Bin ref[lo, hi) under bn into out (cleared first). */
+static void bin_refs(const Build *bd, uint32_t lo, uint32_t hi, const Binning *bn, Bins *out)
+{
     for (int a = 0; a < 3; a++)
-        for (int k = 0; k < nbins; k++) {
-            box4_empty(&bins[a][k]);
-            cnt[a][k] = 0;
+        for (int k = 0; k < bn->nbins; k++) {
+            box4_empty(&out->box[a][k]);
+            out->cnt[a][k] = 0;
         }
     for (uint32_t i = lo; i < hi; i++) {
         F4 l = ref_lo(&bd->ref[i]), h = ref_hi(&bd->ref[i]);
         int32_t k[4];
         bins_of(bn, l, h, k);
         for (int a = 0; a < 3; a++) {
-            box4_add(&bins[a][k[a]], l, h);
-            cnt[a][k[a]]++;
+            box4_add(&out->box[a][k[a]], l, h);
+            out->cnt[a][k[a]]++;
         }
+    }
+}
+
+static void *bin_job_main(void *arg)
+{
+    BinJob *j = arg;
+    bin_refs(j->bd, j->lo, j->hi, j->bn, &j->out);
+    return NULL;
+}
+
+/* Best binned SAH split of ref[lo, hi) under binning bn: sets *axis (-1
+ * if no axis has a spread of centroids) and *split (first bin of the
+ * right side), and returns the cost sum(area * count) of the two sides.
+ * With `parallel`, a second thread bins the upper half (the top nodes of
+ * a big tree: at the root the other threads would otherwise wait). */
+static double sah_split(const Build *bd, uint32_t lo, uint32_t hi, const Binning *bn,
+                        bool parallel, int *axis, int *split)
+{
+    Bins bins;
+    int nbins = bn->nbins;
+    float sc[4];
+    f4_store(sc, bn->scale);
+    BinJob job;
+    job.bd = bd;
+    job.lo = lo + (hi - lo) / 2;
+    job.hi = hi;
+    job.bn = bn;
+    pthread_t tid;
+    bool two = parallel && pthread_create(&tid, NULL, bin_job_main, &job) == 0;
+    bin_refs(bd, lo, two ? job.lo : hi, bn, &bins);
+    if (two) {
+        pthread_join(tid, NULL);
+        for (int a = 0; a < 3; a++)
+            for (int k = 0; k < nbins; k++) {
+                box4_add(&bins.box[a][k], job.out.box[a][k].lo, job.out.box[a][k].hi);
+                bins.cnt[a][k] += job.out.cnt[a][k];
+            }
     }
     double best = INFINITY;
     *axis = -1;
@@ -275,16 +317,16 @@ static double sah_split(const Build *bd, uint32_t lo, uint32_t hi, const Binning
         box4_empty(&acc);
         uint32_t c = 0;
         for (int k = nbins - 1; k > 0; k--) {
-            box4_add(&acc, bins[a][k].lo, bins[a][k].hi);
-            c += cnt[a][k];
+            box4_add(&acc, bins.box[a][k].lo, bins.box[a][k].hi);
+            c += bins.cnt[a][k];
             rarea[k] = c ? box4_half_area(&acc) : 0.0;
             rn[k] = c;
         }
         box4_empty(&acc);
         c = 0;
         for (int k = 0; k < nbins - 1; k++) {
-            box4_add(&acc, bins[a][k].lo, bins[a][k].hi);
-            c += cnt[a][k];
+            box4_add(&acc, bins.box[a][k].lo, bins.box[a][k].hi);
+            c += bins.cnt[a][k];
             if (c == 0 || rn[k + 1] == 0)
                 continue;
             double cost = box4_half_area(&acc) * c + rarea[k + 1] * rn[k + 1];
@@ -329,7 +371,8 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
     int axis = -1, split = 0;
     double cost = INFINITY;
     if (depth < BVH_MEDIAN_DEPTH)
-        cost = sah_split(bd, lo, hi, &bn, &axis, &split);
+        cost = sah_split(bd, lo, hi, &bn, depth < bd->spawn_depth && n >= 2 * BVH_PARALLEL_MIN,
+                         &axis, &split);
     double area = half_area(blo, bhi);
     if (n <= BVH_MAX_LEAF && !costly) {
         double sc = axis < 0 ? INFINITY : BVH_COST_NODE + BVH_COST_OBJ * cost / fmax(area, DBL_MIN);
@@ -484,28 +527,108 @@ static bool flat_list(Bvh *b, Object *const *objs, int n)
     return true;
 }
 
+/* One chunk of the first pass: objs[lo, hi) into ref[lo, hi), bounded
+ * objects from the front (nb of them), the scene indices of the others
+ * from the back (nu), and the bounds of the bounded ones. */
+typedef struct FillJob {
+    Build *bd;
+    Object *const *objs;
+    int lo, hi, nb, nu;
+    Range rg;
+} FillJob;
+
+static void *fill_chunk(void *arg)
+{
+    FillJob *f = arg;
+    PrimRef *ref = f->bd->ref;
+    range_empty(&f->rg);
+    f->nb = f->nu = 0;
+    for (int i = f->lo; i < f->hi; i++) {
+        BBox w = object_world_box(f->objs[i]);
+        if (box_usable(&w)) {
+            PrimRef *r = &ref[f->lo + f->nb++];
+            ref_set(r, &w, (uint32_t)i);
+            if (f->objs[i]->cls != &sphere_class)
+                r->idx |= REF_COSTLY;
+            range_add(&f->rg, ref_lo(r), ref_hi(r));
+        } else
+            ref[f->hi - 1 - f->nu++].idx = (uint32_t)i;
+    }
+    return NULL;
+}
+
+/* Most threads of the first pass (chunks of at least BVH_PARALLEL_MIN). */
+#define BVH_FILL_THREADS 8
+
+/* The first pass over the world boxes, in up to `threads` chunks at once:
+ * afterwards ref[0, nb) holds the bounded objects in scene order (bounds
+ * *all) and ref[n - 1 - u].idx, u < nu, the scene index of the u-th
+ * unbounded one, exactly as one pass over the whole array leaves them.
+ * Returns false if memory ran out (gathering more than a few unbounded
+ * objects from several chunks takes an array). */
+static bool fill_refs(Build *bd, Object *const *objs, int n, int threads, Range *all, int *nb,
+                      int *nu)
+{
+    int nt = threads < 1 ? 1 : threads > BVH_FILL_THREADS ? BVH_FILL_THREADS : threads;
+    if (nt > 1 && n / nt < BVH_PARALLEL_MIN)
+        nt = n / BVH_PARALLEL_MIN > 1 ? n / BVH_PARALLEL_MIN : 1;
+    FillJob job[BVH_FILL_THREADS];
+    pthread_t tid[BVH_FILL_THREADS];
+    bool started[BVH_FILL_THREADS] = {false};
+    for (int t = 0; t < nt; t++) {
+        job[t] = (FillJob){.bd = bd, .objs = objs, .lo = (int)((long long)n * t / nt),
+                           .hi = (int)((long long)n * (t + 1) / nt)};
+        if (t > 0)
+            started[t] = pthread_create(&tid[t], NULL, fill_chunk, &job[t]) == 0;
+    }
+    for (int t = 0; t < nt; t++)
+        if (!started[t])
+            fill_chunk(&job[t]);
+    for (int t = 1; t < nt; t++)
+        if (started[t])
+            pthread_join(tid[t], NULL);
+    /* Join the chunks: bounded runs moved down to the front, unbounded
+     * indices (at most n, usually none) gathered in scene order first. */
+    int total_nu = 0;
+    for (int t = 0; t < nt; t++)
+        total_nu += job[t].nu;
+    uint32_t unb_small[64], *unb = unb_small;
+    if (total_nu > 64 && !(unb = pt_malloc((size_t)total_nu * sizeof *unb)))
+        return false;
+    range_empty(all);
+    int at = 0, u = 0;
+    for (int t = 0; t < nt; t++) {
+        for (int k = 0; k < job[t].nu; k++)
+            unb[u++] = bd->ref[job[t].hi - 1 - k].idx;
+        if (at != job[t].lo)
+            memmove(&bd->ref[at], &bd->ref[job[t].lo], (size_t)job[t].nb * sizeof *bd->ref);
+        at += job[t].nb;
+        box4_add(&all->box, job[t].rg.box.lo, job[t].rg.box.hi);
+        box4_add(&all->cen, job[t].rg.cen.lo, job[t].rg.cen.hi);
+    }
+    for (int k = 0; k < u; k++)
+        bd->ref[n - 1 - k].idx = unb[k];
+    if (unb != unb_small)
+        pt_free(unb);
+    *nb = at;
+    *nu = total_nu;
+    return true;
+}
+
 bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
 {
     *b = (Bvh){0};
     if (mode == BVH_FORCE_LIST || n < (mode == BVH_AUTO ? BVH_MIN_OBJECTS : 1))
         return flat_list(b, objs, n);
-    /* One pass over the world boxes: bounded objects fill ref from the
-     * front, the scene indices of the others from the back. */
     Build bd = {0};
     bd.ref = pt_malloc((size_t)n * sizeof *bd.ref);
     if (!bd.ref)
         return false;
-    int nb = 0, nu = 0;
-    for (int i = 0; i < n; i++) {
-        BBox w = object_world_box(objs[i]);
-        if (box_usable(&w)) {
-            ref_set(&bd.ref[nb], &w, (uint32_t)i);
-            if (objs[i]->cls != &sphere_class)
-                bd.ref[nb].idx |= REF_COSTLY;
-            nb++;
-        }
-        else
-            bd.ref[n - 1 - nu++].idx = (uint32_t)i;
+    Range all;
+    int nb, nu;
+    if (!fill_refs(&bd, objs, n, threads, &all, &nb, &nu)) {
+        pt_free(bd.ref);
+        return false;
     }
     if (nb == 0 || (mode == BVH_AUTO && nb < BVH_MIN_OBJECTS)) {
         pt_free(bd.ref);
@@ -534,10 +657,6 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     for (int t = threads; t > 1; t >>= 1)
         bd.spawn_depth++;
     atomic_store(&bd.used, 1);
-    Range all;
-    range_empty(&all);
-    for (int i = 0; i < nb; i++)
-        range_add(&all, ref_lo(&bd.ref[i]), ref_hi(&bd.ref[i]));
     bd.order = b->order;
     long pg = sysconf(_SC_PAGESIZE);
     bd.page = pg > 0 ? (size_t)pg : 4096;

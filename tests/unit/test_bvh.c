@@ -234,6 +234,46 @@ static void random_scene(const char *name, unsigned long long seed, int n, int k
     arena_free(&a);
 }
 
+/* Unbounded objects spread over the whole array (planes at random places
+ * among 70000 bounded ones, more than 64 of them): the first pass runs in
+ * chunks on several threads and joins them; the tree must agree with the
+ * list, keep the planes in scene order, and come out the same (node count,
+ * leaf order) whatever the thread count. */
+static void interleaved_unbounded(void)
+{
+    rng_state = 21;
+    Arena a;
+    arena_init(&a);
+    int n = 70000;
+    Object **objs = calloc((size_t)n, sizeof *objs);
+    int planes = 0;
+    for (int i = 0; i < n; i++) {
+        if (rndr(0, 1) < 0.002) {
+            objs[i] = plane_new(&a, v3_norm(rnd_vec(-1, 1)), rndr(-12, 12));
+            planes++;
+        } else
+            objs[i] = rnd_object(&a, 10.0, 2);
+    }
+    check(planes > 64, "interleaved: more than 64 planes");
+    compare("interleaved planes, 3 threads", objs, n, 2000, 10.0, 3);
+    Bvh b1, b3;
+    bool ok = bvh_build(&b1, objs, n, 1, BVH_FORCE_TREE) && bvh_build(&b3, objs, n, 3, BVH_FORCE_TREE);
+    check(ok, "interleaved: builds");
+    if (ok) {
+        bool same = b1.n_nodes == b3.n_nodes && b1.n_prims == b3.n_prims &&
+                    b1.n_unbounded == planes && b3.n_unbounded == planes;
+        for (int u = 0; same && u < planes; u++)
+            same = b1.unb_order[u] == b3.unb_order[u] && (u == 0 || b1.unb_order[u] > b1.unb_order[u - 1]);
+        for (int i = 0; same && i < b1.n_prims; i++)
+            same = b1.order[i] == b3.order[i];
+        check(same, "interleaved: 1 and 3 threads build the same tree, planes in scene order");
+        bvh_free(&b1);
+        bvh_free(&b3);
+    }
+    free(objs);
+    arena_free(&a);
+}
+
 /* Boxes that defeat the centroid split: all equal, all on one point. */
 static void degenerate_scenes(void)
 {
@@ -350,6 +390,7 @@ int main(void)
     random_scene("mixed kinds, 2 threads", 3, 800, 5, 2, 2);
     random_scene("flat discs", 4, 400, 3, 0, 1);
     random_scene("60000 spheres, 2 threads", 5, 60000, 2, 1, 2);
+    interleaved_unbounded();
     printf("%d checks, %d failures\n", checks, failures);
     return failures ? 1 : 0;
 }
