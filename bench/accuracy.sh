@@ -30,8 +30,9 @@ mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 runs=${RUNS:-3}
-command -v povray >/dev/null 2>&1 || { echo "accuracy.sh: povray not installed: skipped"; exit 0; }
-command -v idiff >/dev/null 2>&1 || { echo "accuracy.sh: idiff (OpenImageIO) not installed: skipped"; exit 0; }
+. "$src/bench/need.sh"
+bench_need povray povray || { echo "accuracy.sh: povray not installed: skipped"; exit 0; }
+bench_need idiff openimageio-tools || { echo "accuracy.sh: idiff (OpenImageIO) not installed: skipped"; exit 0; }
 povinc=/usr/share/povray-3.7/include
 export POVINI="$src/reference/povray.ini"
 sw="+W160 +H120 -D -J +FN16 File_Gamma=1.0 -UA +Q9"
@@ -91,7 +92,7 @@ for sc in ${SCENES:-showcase glass_deep checker}; do
 done
 } | tee "$out/speed_accuracy.txt"
 
-if command -v gnuplot >/dev/null 2>&1 && [ -s "$tmp/data" ]; then
+if bench_need gnuplot gnuplot-nox && [ -s "$tmp/data" ]; then
     scs=$(awk '{print $1}' "$tmp/data" | uniq)
     n=$(echo $scs | wc -w)
     {

@@ -2,7 +2,7 @@
 # Bench programs are built only when a bench target asks for them.
 EXTRA_PROGRAMS = bench/runcmd
 bench_runcmd_SOURCES = bench/runcmd.c
-EXTRA_DIST += bench/startup.sh bench/scenes/one-sphere.pov
+EXTRA_DIST += bench/startup.sh bench/need.sh bench/scenes/one-sphere.pov
 
 bench: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
 	@echo "== start-up =="
@@ -56,8 +56,7 @@ bench-bvh: bench/bvh_cross$(EXEEXT) libpovtrace.a
 	@mkdir -p bench/out
 	@./bench/bvh_cross | tee bench/out/bvh_cross.txt
 	@if [ ! -f /usr/include/embree3/rtcore.h ]; then \
-		apt-get install -y libembree-dev >/dev/null 2>&1 || \
-		sudo -n apt-get install -y libembree-dev >/dev/null 2>&1 || true; fi
+		. $(srcdir)/bench/need.sh && bench_install libembree-dev || true; fi
 	@if [ -f /usr/include/embree3/rtcore.h ]; then \
 		$(MAKE) $(AM_MAKEFLAGS) bench/embree_cmp$(EXEEXT) >/dev/null && \
 		./bench/embree_cmp | tee bench/out/embree.txt; \
@@ -80,3 +79,12 @@ bench-patch: povtrace$(EXEEXT)
 	@sh $(srcdir)/bench/patch.sh $(abs_builddir)
 bench: bench-patch
 .PHONY: bench-patch
+
+# Thread scaling of the trace phase, 1 against 2 threads, with the load
+# (bench/threads.sh writes bench/out/threads.txt).
+EXTRA_DIST += bench/threads.sh
+bench-threads: povtrace$(EXEEXT) bench/runcmd$(EXEEXT)
+	@echo "== threads: 1 against 2 =="
+	@sh $(srcdir)/bench/threads.sh $(abs_builddir)
+bench: bench-threads
+.PHONY: bench-threads

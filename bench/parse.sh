@@ -23,7 +23,8 @@ mkdir -p "$b/bench/out"
 report="$b/bench/out/parse.txt"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-if ! command -v povray >/dev/null 2>&1; then
+. "$src/bench/need.sh"
+if ! bench_need povray povray; then
     echo "parse.sh: povray is not installed: nothing to compare with" >&2
     exit 0
 fi

@@ -34,7 +34,8 @@ texact=$(echo "$t1 - $t0" | bc)
     done
     echo "# exact: $texact seconds"
 } | tee "$out/patch.txt"
-if command -v gnuplot >/dev/null 2>&1; then
+. "$top/bench/need.sh"
+if bench_need gnuplot gnuplot-nox; then
     gnuplot <<GP
 set terminal png size 640,420
 set output "$out/patch.png"

@@ -26,11 +26,8 @@ out="$b/bench/out"
 mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-if ! command -v povray >/dev/null 2>&1; then
-    echo "run.sh: installing povray" >&2
-    apt-get install -y povray >/dev/null 2>&1 || sudo -n apt-get install -y povray >/dev/null 2>&1 || true
-fi
-command -v povray >/dev/null 2>&1 || { echo "run.sh: povray not available: nothing to compare with" >&2; exit 0; }
+. "$src/bench/need.sh"
+bench_need povray povray || { echo "run.sh: povray not available: nothing to compare with" >&2; exit 0; }
 povinc=/usr/share/povray-3.7/include
 export POVINI="$src/reference/povray.ini"
 base=$(grep -v '^#' "$src/reference/SWITCHES" | grep -v '^[[:space:]]*$' | head -n 1 | sed 's/-GA//')
@@ -154,10 +151,7 @@ echo "goals: compute >= 3x on every conformance scene; spheres_1m wall >= 10x an
 } | tee "$out/bench.txt"
 
 # The chart: compute, wall and rss ratios per scene, log scale, goal lines.
-if ! command -v gnuplot >/dev/null 2>&1; then
-    apt-get install -y gnuplot-nox >/dev/null 2>&1 || sudo -n apt-get install -y gnuplot-nox >/dev/null 2>&1 || true
-fi
-if command -v gnuplot >/dev/null 2>&1 && [ -s "$tmp/table" ]; then
+if bench_need gnuplot gnuplot-nox >/dev/null 2>&1 && [ -s "$tmp/table" ]; then
     awk '{ print $1, $(NF-3), $(NF-2), $(NF-1) }' "$tmp/table" >"$tmp/ratios.dat"
     n=$(wc -l <"$tmp/ratios.dat")
     gnuplot <<EOF

@@ -14,7 +14,8 @@ fi
 "$B/bench/solvers_exact" "$N" > "$out/quartics.txt" || exit 1
 (cd "$out" && "$B/bench/solvers" quartics.txt) > "$out/solvers.txt" || exit 1
 cat "$out/solvers.txt"
-if command -v gnuplot >/dev/null 2>&1; then
+. "$(dirname "$0")/need.sh"
+if bench_need gnuplot gnuplot-nox; then
     gnuplot <<GP
 set terminal pngcairo size 900,600
 set output "$out/solvers.png"

@@ -16,7 +16,8 @@ printf '%-30s %10s %10s %12s %13s\n' "case" "median ms" "min ms" "median CPU ms"
 row() { name=$1; shift; set -- $("$R" "$runs" "$@"); printf '%-30s %10s %10s %12s %13s\n' "$name" "${1#median_ms=}" "${2#min_ms=}" "${4#median_cpu_ms=}" "${3#median_rss_kb=}"; echo "$name ${1#median_ms=} ${3#median_rss_kb=}" >>"$tmp/res"; }
 row "povtrace --version" "$b/povtrace" --version
 row "povtrace 16x16 one sphere" "$b/povtrace" +I"$scene" +O"$tmp/pt.png" $sw
-if command -v povray >/dev/null 2>&1; then
+. "$src/bench/need.sh"
+if bench_need povray povray; then
     echo "[Bench]" >"$tmp/pov.ini"
     export POVINI="$tmp/pov.ini"
     row "povray 16x16 one sphere" povray +I"$scene" +O"$tmp/pov.png" $sw
