@@ -1,8 +1,8 @@
 // pattern_agate_turb.pov — agate with its built-in turbulence: the default
 // (agate_turb 1) with the built-in map on a box, agate_turb 0.5 with a
 // colour map on a sphere, as textures.inc's agate textures use it; a plain
-// sphere and a floor that must stay exact.  The turbulence is built on povtrace's noise,
-// not POV-Ray's (see scenes/pattern_agate_turb.bound).
+// sphere and a floor that must stay exact.  The turbulence is POV-Ray's,
+// measured (src/render/noise.c).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 1, -8> look_at <0, 1, 0> angle 60 }

@@ -2,8 +2,8 @@
 // under a bozo cloud layer with turbulence 0.65, octaves 6, omega 0.7,
 // lambda 2 and two-colour map entries, the sky rotated), a granite sphere,
 // marble with turbulence, spotted; and noise-free parts that must stay
-// exact: a checker floor and a plain sphere.  The noise is povtrace's own
-// (see scenes/pattern_noise.bound).
+// exact: a checker floor and a plain sphere.  The noise is POV-Ray's,
+// measured (src/render/noise.c, scripts/measure-noise.py): all of it exact.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 1.5, -7> look_at <0, 1.8, 0> angle 75 }

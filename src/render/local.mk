@@ -5,3 +5,5 @@ libpovtrace_a_SOURCES += src/render/render.h src/render/camera.c src/render/shad
 	src/render/pattern.h src/render/pattern.c src/render/imagemap.c src/render/noise.c src/render/atmos.c \
 	src/render/radiosity.h src/render/radiosity.c \
 	src/accel/bvh.h src/accel/bvh.c src/accel/bvh_build.c
+# noise.c's measured tables, written by scripts/measure-noise.py
+EXTRA_DIST += src/render/noise_table.inc scripts/measure-noise.py

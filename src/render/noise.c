@@ -1,168 +1,180 @@
-/* noise.c — render stage: the solid noise behind bozo, granite and
- * turbulence.  A gradient noise of povtrace's own (not POV-Ray's): the
- * lattice hash is a fixed permutation made by a seeded xorshift shuffle,
- * each lattice point has one of 12 edge-midpoint gradients of the cube,
- * and the blend is the quintic fade 6t^5 - 15t^4 + 10t^3 (K. Perlin,
- * "Improving Noise", SIGGRAPH 2002).  Values are shifted into [0, 1]
- * around 0.5 like POV-Ray's noise, so the same colour maps fit; pixel
- * equality with POV-Ray is not possible (see scenes/pattern_noise.bound). */
+/* noise.c — render stage: POV-Ray 3.7's solid noise (bozo, spotted,
+ * granite, agate) and the vector noise of turbulence, reproduced from
+ * values POV-Ray prints (scripts/measure-noise.py; nothing here comes from
+ * POV-Ray's source).  What was measured:
+ *
+ *   noise(p) = sum over the 8 corners c of p's unit cell of
+ *       w(px - cx) w(py - cy) w(pz - cz) (V[c] + G[c] . (p - c)),
+ *   w(t) = 1 - 3t^2 + 2|t|^3: a value and a gradient at each lattice point,
+ *   blended by the cubic s-curve (along any line inside a cell POV-Ray's
+ *   values are a degree-4 polynomial to 1e-15);
+ *
+ *   the corners take 256 distinct (V, G); corner (i, j, k) gets entry
+ *   label[perm2[perm1[X] ^ Y] ^ Z] with X = (i + 10000) mod 4096 (so Y, Z):
+ *   period 4096 on every axis, rows along an axis XOR-shifted copies of
+ *   each other once the cell coordinate is offset by 10000.
+ *
+ *   the vector noise (vturbulence with one octave) uses the same hash with
+ *   its own 256 entries of (V, G) per component.
+ *
+ * The tables (noise_table.inc) are the script's measurements; its check:
+ * the model and POV-Ray differ by at most 1e-15 over 3000 random points.
+ * tests/unit/test_noise.c compares against a separate table of values
+ * POV-Ray printed (tests/unit/noise_povray.inc). */
 #include <math.h>
-#include <pthread.h>
 #include <stdint.h>
 
 #include "render/pattern.h"
 
-/* Lattice size of the permutation (a power of two). */
-#define NOISE_PERIOD 256
+#include "render/noise_table.inc"
 
-/* The raw gradient noise lies in about [-1, 1]; scaling by this keeps its
- * extremes just inside after the shift to [0, 1]. */
-#define NOISE_SCALE 0.5
+/* Lattice period of the hash on each axis (measured). */
+#define NOISE_SIZE 4096
+#define NOISE_MASK (NOISE_SIZE - 1)
+/* Offset added to the cell coordinates before hashing (measured: the
+ * hash's XOR structure appears for k + 10000). */
+#define NOISE_OFFSET 10000
 
-static uint8_t perm[2 * NOISE_PERIOD];
-static pthread_once_t perm_once = PTHREAD_ONCE_INIT;
+/* Offsets of the noise's and the vector components' (V, Gx, Gy, Gz) in a
+ * row of noise_data. */
+#define DATA_NOISE 0
+#define DATA_VECTOR 4
 
-/* Fisher-Yates shuffle of 0..255 driven by xorshift32 with a fixed seed:
- * the same table on every run; built once (pthread_once), before the
- * first noise value any thread asks for. */
-static void perm_build(void)
+/* The cell of p and the s-curve weights of its corners: cell indices
+ * hashed-ready (offset, masked), fractions t in [0, 1). */
+typedef struct Cell {
+    int x, y, z;
+    double t[3];
+    double w0[3], w1[3]; /* weight of the lower and the upper corner per axis */
+} Cell;
+
+/* Largest noise coordinate (in magnitude) taken through the integer floor
+ * below; beyond it libm's floor (a long long holds it exactly). */
+#define NOISE_FAST_FLOOR_MAX 1e15
+
+/* The cell index (offset, masked) of coordinate v, and v's fraction in it
+ * (measured: t = v - floor(v); the fraction of v + 10000 differs by 1e-12). */
+static int cell_axis(double v, double *t)
 {
-    uint8_t p[NOISE_PERIOD];
-    for (int i = 0; i < NOISE_PERIOD; i++)
-        p[i] = (uint8_t)i;
-    uint32_t x = 0x9e3779b9u;
-    for (int i = NOISE_PERIOD - 1; i > 0; i--) {
-        x ^= x << 13;
-        x ^= x >> 17;
-        x ^= x << 5;
-        int j = (int)(x % (uint32_t)(i + 1));
-        uint8_t t = p[i];
-        p[i] = p[j];
-        p[j] = t;
+    long long i;
+    if (fabs(v) < NOISE_FAST_FLOOR_MAX) {
+        i = (long long)v; /* truncates: one less for negative non-integers */
+        if ((double)i > v)
+            i--;
+    } else {
+        i = (long long)floor(v);
     }
-    for (int i = 0; i < 2 * NOISE_PERIOD; i++)
-        perm[i] = p[i & (NOISE_PERIOD - 1)];
+    *t = v - (double)i;
+    return (int)((i + NOISE_OFFSET) & NOISE_MASK);
 }
 
-static double fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
-static double lerp(double t, double a, double b) { return a + t * (b - a); }
-
-/* Dot product of the hashed gradient with (x, y, z). */
-static double grad(int h, double x, double y, double z)
+static void cell_find(Vec3 p, Cell *c)
 {
-    switch (h % 12) {
-    case 0: return x + y;
-    case 1: return -x + y;
-    case 2: return x - y;
-    case 3: return -x - y;
-    case 4: return x + z;
-    case 5: return -x + z;
-    case 6: return x - z;
-    case 7: return -x - z;
-    case 8: return y + z;
-    case 9: return -y + z;
-    case 10: return y - z;
-    default: return -y - z;
+    c->x = cell_axis(p.x, &c->t[0]);
+    c->y = cell_axis(p.y, &c->t[1]);
+    c->z = cell_axis(p.z, &c->t[2]);
+    for (int a = 0; a < 3; a++) {
+        double t = c->t[a];
+        double s = t * t * (3.0 - 2.0 * t);
+        c->w0[a] = 1.0 - s;
+        c->w1[a] = s;
     }
 }
 
-/* Signed gradient noise, about [-1, 1], zero on the integer lattice.
- * `salt` offsets the hash so that independent channels can be drawn. */
-static double noise_signed(Vec3 p, int salt)
+/* Sum over the corners of weight times (V + G . d) for `n` groups of four
+ * numbers starting at column `first` of each corner's row; out[n]. */
+static void cell_blend(const Cell *c, int first, int n, double *out)
 {
-    pthread_once(&perm_once, perm_build);
-    double fx = floor(p.x), fy = floor(p.y), fz = floor(p.z);
-    int X = ((int)fmod(fx, NOISE_PERIOD) + NOISE_PERIOD + salt) & (NOISE_PERIOD - 1);
-    int Y = ((int)fmod(fy, NOISE_PERIOD) + NOISE_PERIOD) & (NOISE_PERIOD - 1);
-    int Z = ((int)fmod(fz, NOISE_PERIOD) + NOISE_PERIOD) & (NOISE_PERIOD - 1);
-    double x = p.x - fx, y = p.y - fy, z = p.z - fz;
-    double u = fade(x), v = fade(y), w = fade(z);
-    int A = perm[X] + Y, AA = perm[A] + Z, AB = perm[A + 1] + Z;
-    int B = perm[X + 1] + Y, BA = perm[B] + Z, BB = perm[B + 1] + Z;
-    return lerp(w,
-                lerp(v, lerp(u, grad(perm[AA], x, y, z), grad(perm[BA], x - 1, y, z)),
-                     lerp(u, grad(perm[AB], x, y - 1, z), grad(perm[BB], x - 1, y - 1, z))),
-                lerp(v, lerp(u, grad(perm[AA + 1], x, y, z - 1), grad(perm[BA + 1], x - 1, y, z - 1)),
-                     lerp(u, grad(perm[AB + 1], x, y - 1, z - 1),
-                          grad(perm[BB + 1], x - 1, y - 1, z - 1))));
-}
-
-/* The value distribution is matched to POV-Ray's bozo (its default
- * noise_generator 2): the 1/32 quantiles of 90,000 values of bozo with a
- * grey map (a 300x300 render over 60x60 units of the plane z = .37), and
- * the same quantiles of 0.5 + 0.5 n of this noise, rendered the same way;
- * values are mapped piecewise linearly from the second list to the first
- * (0 and 1 map to themselves).  Without it the clouds of Open Babel's sky
- * covered visibly more of it than POV-Ray's: this noise's inter-quartile
- * range was .40-.60, POV-Ray's is .43-.59. */
-#define NOISE_QUANTILES 35
-static const double raw_q[NOISE_QUANTILES] = {
-    0.0, 0.0410, 0.2382, 0.2808, 0.3090, 0.3315, 0.3512, 0.3692, 0.3866, 0.4013, 0.4134, 0.4268,
-    0.4386, 0.4528, 0.4669, 0.4773, 0.4899, 0.5000, 0.5099, 0.5234, 0.5350, 0.5493, 0.5635, 0.5743,
-    0.5892, 0.6004, 0.6144, 0.6304, 0.6476, 0.6666, 0.6885, 0.7131, 0.7518, 0.9419, 1.0};
-static const double pov_q[NOISE_QUANTILES] = {
-    0.0, 0.1162, 0.2900, 0.3268, 0.3513, 0.3706, 0.3868, 0.4012, 0.4146, 0.4264, 0.4379, 0.4487,
-    0.4589, 0.4692, 0.4789, 0.4885, 0.4981, 0.5079, 0.5172, 0.5265, 0.5362, 0.5458, 0.5557, 0.5660,
-    0.5763, 0.5875, 0.5994, 0.6118, 0.6260, 0.6421, 0.6617, 0.6865, 0.7231, 0.9550, 1.0};
-
-static double match_povray(double v)
-{
-    int lo = 0, hi = NOISE_QUANTILES - 1;
-    while (hi - lo > 1) { /* raw_q[lo] <= v < raw_q[hi] */
-        int mid = (lo + hi) / 2;
-        if (v < raw_q[mid])
-            hi = mid;
-        else
-            lo = mid;
+    for (int k = 0; k < n; k++)
+        out[k] = 0.0;
+    for (int di = 0; di < 2; di++) {
+        int X = noise_perm1[(c->x + di) & NOISE_MASK];
+        double wx = di ? c->w1[0] : c->w0[0], dx = c->t[0] - di;
+        for (int dj = 0; dj < 2; dj++) {
+            int XY = noise_perm2[X ^ ((c->y + dj) & NOISE_MASK)];
+            double wxy = wx * (dj ? c->w1[1] : c->w0[1]), dy = c->t[1] - dj;
+            for (int dk = 0; dk < 2; dk++) {
+                const double *row = noise_data[noise_label[XY ^ ((c->z + dk) & NOISE_MASK)]];
+                double w = wxy * (dk ? c->w1[2] : c->w0[2]), dz = c->t[2] - dk;
+                for (int k = 0; k < n; k++) {
+                    const double *e = row + first + 4 * k;
+                    out[k] += w * (e[0] + e[1] * dx + e[2] * dy + e[3] * dz);
+                }
+            }
+        }
     }
-    double f = (v - raw_q[lo]) / (raw_q[hi] - raw_q[lo]);
-    return pov_q[lo] + f * (pov_q[hi] - pov_q[lo]);
 }
 
 double pattern_noise(Vec3 p)
 {
-    double n = 0.5 + NOISE_SCALE * noise_signed(p, 0);
-    n = n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
-    return match_povray(n);
+    Cell c;
+    double n;
+    cell_find(p, &c);
+    cell_blend(&c, DATA_NOISE, 1, &n);
+    return n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
 }
 
 Vec3 pattern_noise_vector(Vec3 p)
 {
-    return v3(noise_signed(p, 0), noise_signed(p, 101), noise_signed(p, 197));
+    Cell c;
+    double v[3];
+    cell_find(p, &c);
+    cell_blend(&c, DATA_VECTOR, 3, v);
+    return v3(v[0], v[1], v[2]);
 }
 
+/* The sum over t->octaves of omega^i noise_vector(lambda^i p), times
+ * t->amount.  Measured against vturbulence and a gradient pattern with
+ * turbulence: omega and lambda are used at single precision (lambda 2.1
+ * in double is off by 5e-6 after 4 octaves, omega .7 by 2e-8; as floats
+ * both agree to 1e-15); the amount is a double (as a float: off 1e-9). */
 Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
 {
     Vec3 sum = v3(0, 0, 0);
     double w = 1.0, f = 1.0;
+    double omega = (float)t->omega, lambda = (float)t->lambda;
     for (int i = 0; i < t->octaves; i++) {
         sum = v3_madd(sum, pattern_noise_vector(v3_scale(p, f)), w);
-        w *= t->omega;
-        f *= t->lambda;
+        w *= omega;
+        f *= lambda;
     }
     return v3(sum.x * t->amount.x, sum.y * t->amount.y, sum.z * t->amount.z);
 }
 
-/* agate's turbulence, measured through agate_turb .01 and .02 (small
- * enough to stay on one side of a band; z recovered by inverting the band
- * function of pattern.c over 40,000 points of the plane z = 0; linear in
- * agate_turb): values in [0, 2.3], mean 1.234, quartiles 1.005 and 1.478.
- * Modelled as an affine map of a 1/f sum S of this noise over
- * AGATE_OCTAVES octaves (mean 1.012 there, quartiles 0.927 and 1.096), fitted
- * to that mean and inter-quartile range; POV-Ray's own sum is not
- * reproduced (see scenes/pattern_agate.bound). */
-#define AGATE_OCTAVES 6
-#define AGATE_MEAN 1.234   /* POV-Ray's mean */
-#define AGATE_S_MEAN 1.012 /* mean of S over the same points */
-#define AGATE_SPREAD 2.78  /* POV-Ray's quartile range over S's */
+/* The scalar turbulence of marble, wood and spiral1 (they add it to their
+ * value; the other patterns are warped by pattern_turbulence: measured,
+ * each pattern with turbulence .01 against itself at the warped point), and
+ * agate's own with the default octaves.  Measured through marble ramp_wave
+ * turbulence .01 at x = .5 (2000 points, octaves 1, 3, 6 and 8, omega .5
+ * and .7, lambda 2 and 2.5): along lines exactly a sum of noise octaves at
+ * lambda^i p (degree-4 pieces between multiples of lambda^-5), and over
+ * random points 2 sum omega^i (m_i - 1/4) to 4e-14, m_i the noise there,
+ * except that the first octave's is clamped to [1/4, 3/4] (unclamped, 5 %
+ * of the points are off, all with that noise outside).  omega and lambda
+ * at single precision, as in pattern_turbulence. */
+#define TURB_CLAMP_LO 0.25
+#define TURB_CLAMP_HI 0.75
 
+double pattern_turbulence_scalar(const Turbulence *t, Vec3 p)
+{
+    double n = pattern_noise(p);
+    double sum = n < TURB_CLAMP_LO ? TURB_CLAMP_LO : n > TURB_CLAMP_HI ? TURB_CLAMP_HI : n;
+    double w = 1.0, f = 1.0, wsum = 1.0;
+    double omega = (float)t->omega, lambda = (float)t->lambda;
+    for (int i = 1; i < t->octaves; i++) {
+        w *= omega;
+        f *= lambda;
+        sum += w * pattern_noise(v3_scale(p, f));
+        wsum += w;
+    }
+    return 2.0 * (sum - TURB_CLAMP_LO * wsum);
+}
+
+/* agate's turbulence is the scalar one with 6 octaves, omega .5, lambda 2,
+ * halved (measured through agate_turb .001 and .002, the band function
+ * inverted at 2000 points, then checked on agate's values directly). */
 double pattern_agate_turbulence(Vec3 p)
 {
-    double sum = 0.0, w = 1.0;
-    for (int i = 0; i < AGATE_OCTAVES; i++) {
-        sum += w * pattern_noise(p);
-        p = v3_scale(p, 2.0);
-        w *= 0.5;
-    }
-    return AGATE_MEAN + AGATE_SPREAD * (sum - AGATE_S_MEAN);
+    static const Turbulence agate = {{1, 1, 1}, 6, 0.5, 2.0};
+    return 0.5 * pattern_turbulence_scalar(&agate, p);
 }

@@ -11,18 +11,22 @@
  * then show one colour instead of rounding noise, the side POV-Ray shows. */
 #define CHECKER_SNAP_REL 1e-9
 
-/* agate (measured with agate_turb 0 on a line along z, 16-bit linear):
- * ((1 + sin(2 pi AGATE_FREQ z)) / 2) ^ AGATE_POWER, bands across z; the
- * exponent fits to 1e-3 at every phase (.7697 to .7703 at u = .09, .20,
- * .76).  agate_turb T moves z by T times agate's own turbulence
- * (noise.c). */
+/* agate (measured with agate_turb 0 on a line along z, 16-bit linear, then
+ * through function { pattern { agate } }: within 5e-16):
+ * ((1 + sin(2 pi u)) / 2) ^ AGATE_POWER, u = AGATE_FREQ z, bands across z.
+ * agate_turb T adds AGATE_TURB_SCALE T A(p) to u, A agate's own turbulence
+ * (noise.c); T is taken at single precision, as POV-Ray keeps it (fitted
+ * through agate_turb .001 the scale came out 2.6 (1 + 4.75e-8), the
+ * rounding of .001 to float; through agate_turb 1, 2.6 to 1e-13). */
 #define AGATE_FREQ 1.1
 #define AGATE_POWER 0.77
+#define AGATE_TURB_SCALE 2.6
 
-/* Octaves of the 1/f noise sum of granite. */
+/* granite's 1/f noise sum (measured): its octaves, the frequency of the
+ * first, and the cap on each octave's |2 n - 1|. */
 #define GRANITE_OCTAVES 6
-/* Base frequency of granite's noise (its grain is finer than bozo's). */
 #define GRANITE_FREQ 4.0
+#define GRANITE_CAP 0.5
 
 static double checker_floor(double v)
 {
@@ -65,17 +69,21 @@ double pattern_raw(const Pigment *pg, Vec3 p)
     }
     case PAT_BOZO: return pattern_noise(p);
     case PAT_GRANITE: {
+        /* Measured (3000 points, max difference 1.6e-15): the sum over
+         * GRANITE_OCTAVES octaves of min(|2 n - 1|, 1/2) / 2^i, n the noise
+         * at GRANITE_FREQ 2^i p (the cap at 1/2 is POV-Ray's: without it
+         * a quarter of the points are off by up to .05). */
         double sum = 0.0, f = GRANITE_FREQ, w = 1.0;
         for (int i = 0; i < GRANITE_OCTAVES; i++) {
-            sum += w * fabs(2.0 * pattern_noise(v3_scale(p, f)) - 1.0);
+            sum += w * fmin(fabs(2.0 * pattern_noise(v3_scale(p, f)) - 1.0), GRANITE_CAP);
             f *= 2.0;
             w *= 0.5;
         }
-        return fmin(1.0, sum);
+        return sum;
     }
     case PAT_AGATE: {
-        double z = p.z + pg->agate_turb * pattern_agate_turbulence(p);
-        return pow(0.5 * (1.0 + sin(2.0 * M_PI * AGATE_FREQ * z)), AGATE_POWER);
+        double u = AGATE_FREQ * p.z + AGATE_TURB_SCALE * (double)(float)pg->agate_turb * pattern_agate_turbulence(p);
+        return pow(0.5 * (1.0 + sin(2.0 * M_PI * u)), AGATE_POWER);
     }
     }
     return 0.0;
@@ -94,9 +102,22 @@ double pattern_wave(WaveKind w, double v)
 double pattern_value(const Pigment *pg, Vec3 p)
 {
     const Turbulence *t = &pg->turb;
-    if (t->amount.x != 0.0 || t->amount.y != 0.0 || t->amount.z != 0.0)
-        p = v3_add(p, pattern_turbulence(t, p));
-    double v = pattern_raw(pg, p);
+    /* wood and spiral1 are not warped either (measured), but neither do
+     * they add the scalar turbulence: their rule is not known yet and they
+     * are warped here, as before. */
+    bool scalar = pg->pattern == PAT_MARBLE;
+    bool turbulent = t->amount.x != 0.0 || t->amount.y != 0.0 || t->amount.z != 0.0;
+    double v;
+    if (turbulent && scalar) {
+        /* Measured: marble adds the scalar turbulence times the amount's x
+         * to its value (2000 points, 4e-14); the others tried are warped
+         * (noise.c). */
+        v = pattern_raw(pg, p) + t->amount.x * pattern_turbulence_scalar(t, p);
+    } else {
+        if (turbulent)
+            p = v3_add(p, pattern_turbulence(t, p));
+        v = pattern_raw(pg, p);
+    }
     if (pg->frequency != 1.0 || pg->phase != 0.0)
         v = wrap01(v * pg->frequency + pg->phase); /* the manual: fmod(v * f + p, 1) */
     else if (v < 0.0 || v > 1.0)

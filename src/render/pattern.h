@@ -37,9 +37,13 @@ const BlendMap *pattern_default_map(PatternKind k);
 double pattern_noise(Vec3 p);
 /* Vector noise, each component in about [-1, 1], zero on the lattice. */
 Vec3 pattern_noise_vector(Vec3 p);
-/* agate's built-in turbulence: a scalar >= 0 (mean about 1.23). */
+/* agate's built-in turbulence: a scalar in about [-.24, .74]. */
 double pattern_agate_turbulence(Vec3 p);
 /* Displacement of point p by turbulence t (zero when t->amount is zero). */
 Vec3 pattern_turbulence(const Turbulence *t, Vec3 p);
+/* The scalar turbulence of t's octaves, omega and lambda at p (its amount
+ * not applied), which marble, wood and spiral1 add to their value: in
+ * about [-.5, 1.5] with the defaults. */
+double pattern_turbulence_scalar(const Turbulence *t, Vec3 p);
 
 #endif /* PT_RENDER_PATTERN_H */

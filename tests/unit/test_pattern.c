@@ -98,19 +98,6 @@ static void test_agate(void)
     check(near(c.r, 0.8) && near(c.g, 0.5) && near(c.b, 0.2), "agate map at .8");
     c = pattern_map_colour(m, 0.0, v3(0, 0, 0));
     check(near(c.r, 1) && near(c.g, 1) && near(c.b, 1), "agate map at 0");
-    /* Its turbulence: POV-Ray's displacement has mean 1.234 and quartiles
-     * 1.005 / 1.478 over the plane z = 0, 8 x 8 units. */
-    double sum = 0.0;
-    int n = 0, below = 0;
-    for (int i = 0; i < 100; i++)
-        for (int j = 0; j < 100; j++) {
-            double t = pattern_agate_turbulence(v3(-4 + 0.08 * i, -4 + 0.08 * j, 0));
-            sum += t;
-            below += t < 1.005;
-            n++;
-        }
-    check(fabs(sum / n - 1.234) < 0.15, "agate turbulence mean near POV-Ray's 1.234");
-    check(below > n / 8 && below < n * 3 / 8, "agate turbulence: about a quarter below 1.005");
     a.agate_turb = 1.0;
     check(pattern_value(&a, v3(0.3, 0.2, 0)) != pattern_value(&a, v3(1.3, 0.2, 0)),
           "agate_turb 1: x matters");
@@ -186,10 +173,6 @@ static void test_noise(void)
     }
     check(lo >= 0.0 && hi <= 1.0, "noise stays in [0, 1]");
     check(lo < 0.3 && hi > 0.7, "noise spreads over most of [0, 1]");
-    /* The signed noise is 0 on the lattice, which the distribution match
-     * maps to POV-Ray's median bozo value (noise.c's table). */
-    checkf(pattern_noise(v3(3, -7, 11)), 0.5079, "noise on the lattice: POV-Ray's median");
-    checkf(pattern_noise(v3(-40, 2, 0)), 0.5079, "the same on every lattice point");
     double n0 = pattern_noise(v3(0.3, 0.4, 0.5)), n1 = pattern_noise(v3(0.3 + 1e-6, 0.4, 0.5));
     check(fabs(n0 - n1) < 1e-4, "noise is continuous");
     check(pattern_noise(v3(0.3, 0.4, 0.5)) == n0, "noise is deterministic");
