@@ -1,20 +1,21 @@
 /* bicubic.c — shapes stage: bicubic_patch in POV-Ray 3.7's tessellation.
  *
  * What POV-Ray renders (measured with small orthographic renders of flat,
- * bent patches): the parameter square is cut into 2^u_steps x 2^v_steps
- * equal sub-patches, u along the first control-point index (the rows of
- * four given in the scene) and v along the second; each sub-patch is the
- * two triangles of its corner points split along the diagonal from its
- * (u0,v0) corner to its (u1,v1) corner.  With u_steps = v_steps = 0 a
+ * bent patches): the parameter square is cut into sub-patches by halving,
+ * up to 2^u_steps x 2^v_steps of them, u along the first control-point
+ * index (the rows of four given in the scene) and v along the second;
+ * with flatness > 0 flat enough pieces stop early (bicubic_tess.c).  Each
+ * sub-patch is the two triangles of its corner points split along the
+ * diagonal from its (u0,v0) corner to its (u1,v1) corner.  With u_steps = v_steps = 0 a
  * patch whose corners form a dart in projection renders as the dart, which
  * fixes the diagonal.  The triangles are shaded smooth: the normal is the
  * barycentric blend of the true surface normals at the three corners.
  *
  * Each triangle is intersected with the watertight routine of triangle.c,
- * so neighbouring sub-patches never let a ray slip between them.  A
- * two-level grid of boxes (blocks of cells, then cells) skips most of
- * them.  Hit.face is the triangle (2*cell + 0|1); Hit.u, Hit.v are the
- * patch parameters at the hit (affine over each triangle). */
+ * so sub-patches sharing an edge never let a ray slip between them.  Two
+ * levels of boxes (blocks of pieces, then pieces) skip most of them.
+ * Hit.face is the triangle (2*piece + 0|1); Hit.u, Hit.v are the patch
+ * parameters at the hit (affine over each triangle). */
 #include "shapes/bicubic.h"
 
 #include <string.h>
@@ -30,8 +31,7 @@
 /* How far inside (in parameter units) a degenerate corner's normal is
  * sampled instead. */
 #define BICUBIC_NUDGE 1e-4
-/* Boxes are padded by this fraction of the patch size, so rounding in the
- * slab test never rejects a cell whose triangle the ray touches. */
+/* The exact mode's box is padded by this fraction of the patch size. */
 #define BICUBIC_BOX_PAD 1e-9
 
 void bicubic_bernstein(double t, double b[4], double db[4])
@@ -67,9 +67,7 @@ Vec3 bicubic_eval(const Vec3 cp[16], double u, double v, Vec3 *du, Vec3 *dv)
     return p;
 }
 
-/* Unit normal at (u, v); a degenerate one is sampled nudged toward the
- * centre; zero if the patch is degenerate there as well. */
-static Vec3 patch_normal(const Vec3 cp[16], double u, double v, double size2)
+Vec3 bicubic_normal_at(const Vec3 cp[16], double u, double v, double size2)
 {
     for (int k = 0; k < 2; k++) {
         Vec3 du, dv;
@@ -83,63 +81,36 @@ static Vec3 patch_normal(const Vec3 cp[16], double u, double v, double size2)
     return v3(0, 0, 0);
 }
 
-static BBox box_empty(void)
+/* The two triangles of piece p: corners (u0,v0) (u1,v0) (u1,v1) | (u0,v0)
+ * (u1,v1) (u0,v1), as vertex indices. */
+static void piece_tri(const Bicubic *b, const BicubicPiece *p, int k, Vec3 q[3], int idx[3])
 {
-    BBox b = {v3(INFINITY, INFINITY, INFINITY), v3(-INFINITY, -INFINITY, -INFINITY)};
-    return b;
-}
-
-static void box_add(BBox *b, Vec3 p)
-{
-    b->lo = v3_min(b->lo, p);
-    b->hi = v3_max(b->hi, p);
-}
-
-static void box_join(BBox *b, const BBox *c)
-{
-    b->lo = v3_min(b->lo, c->lo);
-    b->hi = v3_max(b->hi, c->hi);
-}
-
-/* The two triangles of cell (i, j): corners in grid order. */
-static void cell_tri(const Bicubic *b, int i, int j, int k, Vec3 p[3], int idx[3])
-{
-    int w = b->nv + 1;
-    int c00 = i * w + j, c10 = (i + 1) * w + j, c11 = (i + 1) * w + j + 1, c01 = i * w + j + 1;
-    if (k == 0) {
-        idx[0] = c00;
-        idx[1] = c10;
-        idx[2] = c11;
-    } else {
-        idx[0] = c00;
-        idx[1] = c11;
-        idx[2] = c01;
-    }
+    idx[0] = p->vtx[0];
+    idx[1] = p->vtx[k == 0 ? 1 : 2];
+    idx[2] = p->vtx[k == 0 ? 2 : 3];
     for (int m = 0; m < 3; m++)
-        p[m] = b->pts[idx[m]];
+        q[m] = b->pts[idx[m]];
 }
 
-static int cell_hits(const Bicubic *b, int i, int j, const Ray *r, double tmin, double tmax,
-                     HitList *out)
+static int piece_hits(const Bicubic *b, int pi, const Ray *r, double tmin, double tmax,
+                      HitList *out)
 {
+    const BicubicPiece *p = &b->piece[pi];
     int n = 0;
     for (int k = 0; k < 2; k++) {
-        Vec3 p[3];
+        Vec3 q[3];
         int idx[3];
         double t, w[3];
-        cell_tri(b, i, j, k, p, idx);
-        if (!triangle_ray(p, r, tmin, tmax, &t, w))
+        piece_tri(b, p, k, q, idx);
+        if (!triangle_ray(q, r, tmin, tmax, &t, w))
             continue;
-        /* Parameters: corners (u0,v0) (u1,v0) (u1,v1) | (u0,v0) (u1,v1) (u0,v1). */
-        double du = 1.0 / b->nu, dv = 1.0 / b->nv;
-        double u0 = i * du, v0 = j * dv;
-        Hit h = {t, &b->base, 2 * (i * b->nv + j) + k, 0, 0};
+        Hit h = {t, &b->base, 2 * pi + k, 0, 0};
         if (k == 0) {
-            h.u = u0 + (w[1] + w[2]) * du;
-            h.v = v0 + w[2] * dv;
+            h.u = p->u0 + (w[1] + w[2]) * p->du;
+            h.v = p->v0 + w[2] * p->dv;
         } else {
-            h.u = u0 + w[1] * du;
-            h.v = v0 + (w[1] + w[2]) * dv;
+            h.u = p->u0 + w[1] * p->du;
+            h.v = p->v0 + (w[1] + w[2]) * p->dv;
         }
         if (hitlist_push(out, h))
             n++;
@@ -157,22 +128,16 @@ static int bicubic_intersect(const Object *o, const Ray *r, double tmin, double 
     if (b->exact)
         return bicubic_exact_intersect(b, r, tmin, tmax, out);
     int n = 0;
-    for (int bi = 0; bi < b->nbu; bi++)
-        for (int bj = 0; bj < b->nbv; bj++) {
-            if (!raybox_hit_d(&rb, b->block[bi * b->nbv + bj].lo, b->block[bi * b->nbv + bj].hi, tmin,
-                              tmax))
-                continue;
-            int ie = bi * b->bs + b->bs, je = bj * b->bs + b->bs;
-            if (ie > b->nu)
-                ie = b->nu;
-            if (je > b->nv)
-                je = b->nv;
-            for (int i = bi * b->bs; i < ie; i++)
-                for (int j = bj * b->bs; j < je; j++)
-                    if (raybox_hit_d(&rb, b->cell[i * b->nv + j].lo, b->cell[i * b->nv + j].hi,
-                                     tmin, tmax))
-                        n += cell_hits(b, i, j, r, tmin, tmax, out);
-        }
+    for (int bk = 0; bk < b->nblock; bk++) {
+        if (!raybox_hit_d(&rb, b->block[bk].lo, b->block[bk].hi, tmin, tmax))
+            continue;
+        int end = bk * BICUBIC_BLOCK + BICUBIC_BLOCK;
+        if (end > b->npiece)
+            end = b->npiece;
+        for (int pi = bk * BICUBIC_BLOCK; pi < end; pi++)
+            if (raybox_hit_d(&rb, b->piece[pi].box.lo, b->piece[pi].box.hi, tmin, tmax))
+                n += piece_hits(b, pi, r, tmin, tmax, out);
+    }
     return n;
 }
 
@@ -189,16 +154,16 @@ static Vec3 bicubic_normal(const Object *o, Vec3 p, const Hit *h)
     const Bicubic *b = (const Bicubic *)o;
     if (h->face == BICUBIC_FACE_EXACT) {
         Vec3 ext = v3_sub(b->box.hi, b->box.lo);
-        Vec3 n = patch_normal(b->cp, h->u, h->v, v3_dot(ext, ext));
+        Vec3 n = bicubic_normal_at(b->cp, h->u, h->v, v3_dot(ext, ext));
         return v3_dot(n, n) > 0.0 ? n : v3(0, 1, 0);
     }
-    int cell = h->face / 2, k = h->face % 2;
-    int i = cell / b->nv, j = cell % b->nv;
+    const BicubicPiece *pc = &b->piece[h->face / 2];
+    int k = h->face % 2;
     Vec3 q[3];
     int idx[3];
-    cell_tri(b, i, j, k, q, idx);
+    piece_tri(b, pc, k, q, idx);
     /* Barycentric weights back from the (affine) parameters. */
-    double a = h->u * b->nu - i, c = h->v * b->nv - j;
+    double a = (h->u - pc->u0) / pc->du, c = (h->v - pc->v0) / pc->dv;
     double w[3];
     if (k == 0) {
         w[2] = c;
@@ -245,12 +210,24 @@ void bicubic_set_uv(Object *o, const double uv[4][2])
 
 static BBox bicubic_bounds(const Object *o) { return ((const Bicubic *)o)->box; }
 
+/* With flatness > 0 the pieces depend on the world-space control points:
+ * cut the patch again under its final transform.  Out of memory keeps the
+ * object-space cut (a valid tessellation, cut as if untransformed). */
+static void bicubic_prepare(Object *o)
+{
+    Bicubic *b = (Bicubic *)o;
+    if (b->exact || !(b->flatness > 0.0) || o->trans == b->tess_trans)
+        return;
+    (void)bicubic_tessellate(b, b->arena, o->trans);
+}
+
 const ObjectClass bicubic_class = {
     .name = "bicubic_patch",
     .intersect = bicubic_intersect,
     .inside = bicubic_inside,
     .normal = bicubic_normal,
     .bounds = bicubic_bounds,
+    .prepare = bicubic_prepare,
     .size = sizeof(Bicubic),
     .uv = bicubic_uv,
 };
@@ -276,46 +253,9 @@ Object *bicubic_new(Arena *a, const Vec3 cp[16], int type, double flatness, int 
     memcpy(b->uvc, uv_default, sizeof b->uvc);
     b->nu = 1 << clamp_steps(u_steps);
     b->nv = 1 << clamp_steps(v_steps);
-    size_t np = (size_t)(b->nu + 1) * (size_t)(b->nv + 1);
-    b->pts = arena_alloc(a, np * sizeof *b->pts);
-    b->nrm = arena_alloc(a, np * sizeof *b->nrm);
-    b->cell = arena_alloc(a, (size_t)b->nu * (size_t)b->nv * sizeof *b->cell);
-    b->bs = 8;
-    b->nbu = (b->nu + b->bs - 1) / b->bs;
-    b->nbv = (b->nv + b->bs - 1) / b->bs;
-    b->block = arena_alloc(a, (size_t)b->nbu * (size_t)b->nbv * sizeof *b->block);
-    if (!b->pts || !b->nrm || !b->cell || !b->block)
+    b->arena = a;
+    if (!bicubic_tessellate(b, a, NULL))
         return NULL;
-    BBox cb = box_empty();
-    for (int k = 0; k < 16; k++)
-        box_add(&cb, cp[k]);
-    Vec3 ext = v3_sub(cb.hi, cb.lo);
-    double size2 = v3_dot(ext, ext);
-    for (int i = 0; i <= b->nu; i++)
-        for (int j = 0; j <= b->nv; j++) {
-            double u = (double)i / b->nu, v = (double)j / b->nv;
-            b->pts[i * (b->nv + 1) + j] = bicubic_eval(cp, u, v, NULL, NULL);
-            b->nrm[i * (b->nv + 1) + j] = patch_normal(cp, u, v, size2);
-        }
-    double pd = BICUBIC_BOX_PAD * sqrt(size2) + 1e-300;
-    Vec3 pad = v3(pd, pd, pd);
-    b->box = box_empty();
-    for (int i = 0; i < b->nbu * b->nbv; i++)
-        b->block[i] = box_empty();
-    for (int i = 0; i < b->nu; i++)
-        for (int j = 0; j < b->nv; j++) {
-            BBox c = box_empty();
-            int w = b->nv + 1;
-            box_add(&c, b->pts[i * w + j]);
-            box_add(&c, b->pts[i * w + j + 1]);
-            box_add(&c, b->pts[(i + 1) * w + j]);
-            box_add(&c, b->pts[(i + 1) * w + j + 1]);
-            c.lo = v3_sub(c.lo, pad);
-            c.hi = v3_add(c.hi, pad);
-            b->cell[i * b->nv + j] = c;
-            box_join(&b->block[(i / b->bs) * b->nbv + j / b->bs], &c);
-            box_join(&b->box, &c);
-        }
     return &b->base;
 }
 
@@ -323,9 +263,11 @@ void bicubic_set_exact(Object *o)
 {
     Bicubic *b = (Bicubic *)o;
     b->exact = true;
-    BBox cb = box_empty();
-    for (int k = 0; k < 16; k++)
-        box_add(&cb, b->cp[k]);
+    BBox cb = {b->cp[0], b->cp[0]};
+    for (int k = 1; k < 16; k++) {
+        cb.lo = v3_min(cb.lo, b->cp[k]);
+        cb.hi = v3_max(cb.hi, b->cp[k]);
+    }
     Vec3 ext = v3_sub(cb.hi, cb.lo);
     double pd = BICUBIC_BOX_PAD * v3_len(ext) + 1e-300;
     cb.lo = v3_sub(cb.lo, v3(pd, pd, pd));

@@ -42,6 +42,8 @@ CONFORMANCE_SCENES = \
 	scenes/max_trace_level.pov \
 	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
+	scenes/patch_flatness_both.pov \
+	scenes/patch_flatness_one.pov \
 	scenes/pattern_agate.pov \
 	scenes/pattern_agate_turb.pov \
 	scenes/pattern_default_maps.pov \

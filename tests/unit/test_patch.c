@@ -174,8 +174,14 @@ int main(void)
             Vec3 du, dv;
             bicubic_eval(cp, u, v, &du, &dv);
             Vec3 n = v3_norm(v3_cross(du, dv));
-            /* A hit a hair from the vertex inside cell (i, j), triangle 0. */
-            Hit h = {1, o, 2 * (i * nv + j) + 0, u + 1e-9, v + 1e-10};
+            /* A hit a hair from the vertex inside the piece whose (u0,v0)
+             * corner it is, triangle 0. */
+            int pc = -1;
+            for (int k = 0; k < b->npiece; k++)
+                if (b->piece[k].u0 == u && b->piece[k].v0 == v)
+                    pc = k;
+            check(pc >= 0, "every grid vertex is a piece corner");
+            Hit h = {1, o, 2 * pc + 0, u + 1e-9, v + 1e-10};
             Vec3 got = v3_norm(b->base.cls->normal(o, v3(0, 0, 0), &h));
             nworst = fmax(nworst, v3_len(v3_sub(got, n)));
         }
