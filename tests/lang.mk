@@ -9,9 +9,9 @@ tests_unit_test_expr_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_lexer tests/unit/test_expr tests/errors/run.sh tests/errors/sanity.sh \
 	tests/errors/camera.sh tests/lang/compare.sh
 EXTRA_DIST += tests/lang/compare.sh tests/lang/directives.pov tests/lang/values.pov \
-	tests/lang/rand.pov tests/lang/includes.pov tests/lang/syntax.pov tests/lang/scope.pov tests/lang/strings.pov reference/make-lang-refs.sh \
+	tests/lang/rand.pov tests/lang/includes.pov tests/lang/syntax.pov tests/lang/scope.pov tests/lang/strings.pov tests/lang/extents.pov reference/make-lang-refs.sh \
 	reference/lang/directives.txt reference/lang/values.txt reference/lang/rand.txt \
-	reference/lang/includes.txt reference/lang/syntax.txt reference/lang/scope.txt reference/lang/strings.txt
+	reference/lang/includes.txt reference/lang/syntax.txt reference/lang/scope.txt reference/lang/strings.txt reference/lang/extents.txt
 EXTRA_DIST += tests/errors/run.sh tests/errors/sanity.sh tests/errors/sanity.pov.in \
 	tests/errors/camera.sh tests/errors/camera_check.py
 # The user-function compiler and evaluator (hand-derived values).

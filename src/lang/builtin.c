@@ -227,7 +227,7 @@ bool builtin_is_float(int kind)
     case TOK_DEFINED: case TOK_DIMENSIONS: case TOK_DIMENSION_SIZE: case TOK_SEED:
     case TOK_RAND: case TOK_SELECT: case TOK_DIV: case TOK_BITWISE_AND: case TOK_BITWISE_OR:
     case TOK_BITWISE_XOR: case TOK_VAXIS_ROTATE: case TOK_CLOCK_DELTA: case TOK_FRAME_NUMBER:
-    case TOK_VTURBULENCE:
+    case TOK_VTURBULENCE: case TOK_MIN_EXTENT: case TOK_MAX_EXTENT:
         return true;
     default:
         return false;
@@ -380,6 +380,29 @@ Num builtin_call(Parser *P)
         Vec3 r = v3_add(v3_add(v3_scale(v, c), v3_scale(v3_cross(k, v), s)),
                         v3_scale(k, v3_dot(k, v) * (1 - c)));
         Num n = {3, false, {r.x, r.y, r.z, 0, 0}};
+        return n;
+    }
+    case TOK_MIN_EXTENT:
+    case TOK_MAX_EXTENT: {
+        /* The corners of the object's world bounding box.  An unbounded
+         * object (plane, inverse...) gives -/+1e10 on every axis, as in
+         * POV-Ray 3.7 (measured: min_extent(plane { y, 0 })). */
+        open_paren(P, &open);
+        if (P->tok.kind != TOK_IDENT)
+            lang_error(P, "object identifier expected in %s()",
+                       fn.kind == TOK_MIN_EXTENT ? "min_extent" : "max_extent");
+        Object *o = array_object_ref(P);
+        close_paren(P, &fn, &open);
+        object_prepare(o);
+        BBox b = object_world_box(o);
+        double lim = LANG_EXTENT_INFINITE;
+        Vec3 c = fn.kind == TOK_MIN_EXTENT ? b.lo : b.hi;
+        if (bbox_is_infinite(&b))
+            c = fn.kind == TOK_MIN_EXTENT ? v3(-lim, -lim, -lim) : v3(lim, lim, lim);
+        c.x = fmax(-lim, fmin(lim, c.x));
+        c.y = fmax(-lim, fmin(lim, c.y));
+        c.z = fmax(-lim, fmin(lim, c.z));
+        Num n = {3, false, {c.x, c.y, c.z, 0, 0}};
         return n;
     }
     case TOK_DIMENSIONS: {

@@ -403,8 +403,15 @@ static void vector_literal(Parser *P, Num *out)
     *out = n;
 }
 
+static void primary(Parser *P, Num *out);
+
 static void identifier_value(Parser *P, Num *out)
 {
+    if (P->decl_held) {
+        lang_release_held(P);
+        primary(P, out);
+        return;
+    }
     Binding *b = sym_lookup(&P->tok);
     if (!b)
         lang_error(P, "undeclared identifier '%s'", P->tok.str);
@@ -660,6 +667,10 @@ bool expr_starts(Parser *P)
     int k = P->tok.kind;
     if (k == TOK_NUMBER || k == '(' || k == '<' || k == '-' || k == '+' || k == '!')
         return true;
+    if (k == TOK_IDENT && P->decl_held) {
+        lang_release_held(P);
+        return expr_starts(P);
+    }
     if (k == TOK_IDENT) {
         Binding *b = sym_lookup(&P->tok);
         return !b || b->val.kind == VAL_FLOAT || b->val.kind == VAL_VECTOR ||

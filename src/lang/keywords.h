@@ -55,7 +55,7 @@
     K(FILE_EXISTS, "file_exists") K(FRAME_NUMBER, "frame_number") K(FUNCTION, "function") \
     K(RAND, "rand") K(READ, "read") K(SEED, "seed") K(SELECT, "select") K(STR, "str") \
     K(STRCMP, "strcmp") K(STRLEN, "strlen") K(STRLWR, "strlwr") K(STRUPR, "strupr") \
-    K(SUBSTR, "substr") K(VAL, "val") K(VAXIS_ROTATE, "vaxis_rotate") K(VSTR, "vstr") \
+    K(SUBSTR, "substr") K(VAL, "val") K(VAXIS_ROTATE, "vaxis_rotate") K(MIN_EXTENT, "min_extent") K(MAX_EXTENT, "max_extent") K(VSTR, "vstr") \
     K(VTURBULENCE, "vturbulence") K(WRITE, "write") K(SINH, "sinh") K(COSH, "cosh") \
     K(TANH, "tanh") K(ASINH, "asinh") K(ACOSH, "acosh") K(ATANH, "atanh") \
     K(CAUSTICS, "caustics") K(DISPERSION, "dispersion") \

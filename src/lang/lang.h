@@ -233,6 +233,12 @@ typedef struct Parser {
     int hold_cur;              /* ... in this cursor (a macro body runs its own) */
     bool no_macro;             /* next advance: a macro name is not expanded */
     int nomac_cur, nomac_pos;  /* nor the token at this cursor depth/index */
+    bool decl_watch;           /* in a #declare's value: a macro name right after a
+                                  string or a '}' at this brace level and cursor
+                                  depth ends the value and is held (not expanded)
+                                  until the name is bound */
+    int decl_brace, decl_cur;
+    bool decl_held;            /* the lookahead is such a held macro name */
     bool rel;                  /* comparisons, & | and ?: allowed: as in POV-Ray, only
                                   inside parentheses (not at top level, in a
                                   vector literal or in a list of arguments) */
@@ -367,6 +373,9 @@ void macro_define(Parser *P, const Token *d);
 /* Expand a call of m; the lookahead is the name; on return it is the
  * first token of the body. */
 void macro_invoke(Parser *P, const Macro *m);
+/* If the lookahead is a macro name held by a #declare (P->decl_held),
+ * expand it now: the lookahead becomes the first token of its body. */
+void lang_release_held(Parser *P);
 /* The call of `note` has ended (P->chain has moved up past it): recycle
  * it once no chain in P reaches it. */
 void macro_note_retire(Parser *P, MacroNote *note);
@@ -390,6 +399,9 @@ bool lang_find_file(Parser *P, const Token *from, const char *name, char *buf, s
 /* imagemap.c: IMAGE_MAP (at 'image_map'): makes p a PIG_IMAGE pigment. */
 void imagemap_parse(Parser *P, Pigment *p);
 const char *str_parse(Parser *P);     /* a string expression (parse arena) */
+/* What min_extent()/max_extent() give on an axis an object does not bound
+ * (POV-Ray 3.7's value, measured). */
+#define LANG_EXTENT_INFINITE 1e10
 bool builtin_is_float(int kind);      /* strlen rand select div ... */
 Num builtin_call(Parser *P);          /* the lookahead is the function */
 /* Advance a seed() stream and return its next value in [0, 1]. */

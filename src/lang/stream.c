@@ -89,6 +89,27 @@ static __attribute__((noinline)) void advance_slow(Parser *P)
     P->tok_chain = P->chain;
 }
 
+/* Whether a #declare's value may end with a token of this kind (a macro
+ * name after it is then held: see do_declare). */
+static bool value_may_end(int kind)
+{
+    return kind == TOK_STRING || kind == TOK_NUMBER || kind == TOK_IDENT || kind == '}' ||
+           kind == ')' || kind == ']' || kind == '>';
+}
+
+void lang_release_held(Parser *P)
+{
+    if (!P->decl_held)
+        return;
+    P->decl_held = false;
+    Binding *b = sym_lookup(&P->tok);
+    if (b && b->val.kind == VAL_MACRO) {
+        Token prev = P->prev;
+        macro_invoke(P, b->val.p.mac); /* lookahead: first token of the body */
+        P->prev = prev;
+    }
+}
+
 /* The rest of lang_advance for a lookahead that may need work: a brace
  * (counted), an identifier (a macro name is expanded unless `protect` or
  * P->no_macro says not), a directive (run unless held). */
@@ -106,6 +127,10 @@ static __attribute__((noinline)) void advance_special(Parser *P, bool protect)
     if (k == TOK_IDENT) {
         if (P->no_macro || protect) {
             P->no_macro = false;
+        } else if (P->decl_watch && P->brace == P->decl_brace && P->ncur == P->decl_cur &&
+                   value_may_end(P->prev.kind) &&
+                   sym_lookup(&P->tok) && sym_lookup(&P->tok)->val.kind == VAL_MACRO) {
+            P->decl_held = true;
         } else {
             Binding *b = sym_lookup(&P->tok);
             if (b && b->val.kind == VAL_MACRO) {
@@ -330,9 +355,25 @@ static void do_declare(Parser *P, bool global)
         return;
     }
     lang_expect(P, '=');
+    /* A macro called right after the value (a string or a block needs no
+     * ';') is the next statement: POV-Ray 3.7 runs it after the name is
+     * bound (`#declare C = ""` then `M(C)`, measured), so a macro name met
+     * after a token that may end the value waits for the binding here.
+     * Where the value does go on (`<1 M()>`, commas left out), the
+     * expression parser asks for it (expr_starts, identifier_value) and
+     * lang_release_held() expands it there. */
+    bool watch = P->decl_watch;
+    int wbrace = P->decl_brace, wcur = P->decl_cur;
+    P->decl_watch = true;
+    P->decl_brace = P->brace;
+    P->decl_cur = P->ncur;
     Value v = item_parse_rvalue(P);
+    P->decl_watch = watch;
+    P->decl_brace = wbrace;
+    P->decl_cur = wcur;
     sym_define(P, name, &v, global);
     declare_end(P, &v);
+    lang_release_held(P);
 }
 
 /* Execute the directive in the lookahead; on return the lookahead is the

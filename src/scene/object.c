@@ -39,6 +39,8 @@ void object_prepare(Object *o)
 
 BBox object_world_box(const Object *o)
 {
+    if (o->trans && o->cls->world_bounds)
+        return o->cls->world_bounds(o, o->trans);
     BBox b = o->cls->bounds(o);
     return bbox_transform(&b, o->trans);
 }

@@ -266,6 +266,11 @@ typedef struct ObjectClass {
     Vec3 (*normal)(const struct Object *o, Vec3 p, const Hit *h);
     /* Object-space bounding box (bbox_infinite() if unbounded). */
     BBox (*bounds)(const struct Object *o);
+    /* Optional (NULL: the box of bounds() under the transform's corners).
+     * The world box under the object's transform t (non-NULL), when the
+     * kind knows a tighter one (a sphere under any affine map is an
+     * ellipsoid with an exact box). */
+    BBox (*world_bounds)(const struct Object *o, const Transform *t);
     /* Optional (NULL for most kinds): once per render, before any bounds()
      * or intersect() call, finish what depends on the whole tree (CSG:
      * inherited textures, its children's world boxes). */

@@ -1,7 +1,8 @@
 /* quadric.c — shapes stage: the quadric primitive, the surface
  * Q(p) = A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J = 0,
  * inside where Q < 0 (POV-Ray 3.7's coefficient order and sign, checked
- * against its renders).  Unbounded: only bounded_by or clipped_by limit it.
+ * against its renders).  Bounded when it is an ellipsoid (quadric_bounds);
+ * otherwise only bounded_by or clipped_by limit it.
  *
  * Along a ray o + t d, Q is the quadratic qa t^2 + qb t + qc with
  * qa = Q2(d), qb = 2 B(o, d) + L.d, qc = Q(o) (Q2 the quadratic form, B its
@@ -105,10 +106,48 @@ static Vec3 quadric_normal(const Object *o, Vec3 p, const Hit *h)
               2.0 * q->c * p.z + q->e * p.x + q->f * p.y + q->i);
 }
 
+/* Relative widening of an ellipsoid quadric's box, so that the rounding of
+ * its computation never cuts off a hit at the surface's extreme points. */
+#define QUADRIC_BOX_PAD 1e-9
+
+/* Q = p.A p + 2 l.p + J with A positive definite (its leading minors
+ * positive) is an ellipsoid: Q = (p - c).A (p - c) - k with c = -A^-1 l and
+ * k = l.A^-1 l - J, so its inside reaches c_i +- sqrt(k (A^-1)_ii) along
+ * axis i (the support function of an ellipsoid).  POV-Ray 3.7 bounds such a
+ * quadric too (measured with min_extent: quadric { <1,4,9>, 0, 0, -1 }
+ * gives -1, -1/2, -1/3 .. 1, 1/2, 1/3); every other quadric (cylinders,
+ * cones, paraboloids, hyperboloids) is unbounded. */
 static BBox quadric_bounds(const Object *o)
 {
-    (void)o;
-    return bbox_infinite();
+    const Quadric *q = (const Quadric *)o;
+    double a00 = q->a, a11 = q->b, a22 = q->c;
+    double a01 = 0.5 * q->d, a02 = 0.5 * q->e, a12 = 0.5 * q->f;
+    /* cofactors of the symmetric matrix */
+    double c00 = a11 * a22 - a12 * a12, c01 = a02 * a12 - a01 * a22, c02 = a01 * a12 - a02 * a11;
+    double c11 = a00 * a22 - a02 * a02, c12 = a01 * a02 - a00 * a12, c22 = a00 * a11 - a01 * a01;
+    double det = a00 * c00 + a01 * c01 + a02 * c02;
+    if (!(a00 > 0.0 && c22 > 0.0 && det > 0.0))
+        return bbox_infinite();
+    Vec3 l = v3(0.5 * q->g, 0.5 * q->h, 0.5 * q->i);
+    /* A^-1 = cofactors / det (symmetric) */
+    Vec3 c = v3(-(c00 * l.x + c01 * l.y + c02 * l.z) / det,
+                -(c01 * l.x + c11 * l.y + c12 * l.z) / det,
+                -(c02 * l.x + c12 * l.y + c22 * l.z) / det);
+    double k = -(l.x * c.x + l.y * c.y + l.z * c.z) - q->j;
+    if (!(k > 0.0))
+        k = 0.0; /* empty, or the single point c */
+    double h[3] = {sqrt(k * c00 / det), sqrt(k * c11 / det), sqrt(k * c22 / det)};
+    double cc[3] = {c.x, c.y, c.z};
+    BBox b;
+    double lo[3], hi[3];
+    for (int i = 0; i < 3; i++) {
+        double pad = QUADRIC_BOX_PAD * (h[i] + fabs(cc[i]));
+        lo[i] = cc[i] - h[i] - pad;
+        hi[i] = cc[i] + h[i] + pad;
+    }
+    b.lo = v3(lo[0], lo[1], lo[2]);
+    b.hi = v3(hi[0], hi[1], hi[2]);
+    return b;
 }
 
 const ObjectClass quadric_class = {

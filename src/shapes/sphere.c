@@ -101,6 +101,26 @@ static BBox sphere_bounds(const Object *o)
     return b;
 }
 
+/* The exact world box of the ellipsoid a transform makes of the sphere:
+ * along world axis i the image of c + r u (|u| = 1) reaches M c + t ±
+ * r |row i of M|.  For a rotated sphere this is POV-Ray 3.7's box too
+ * (measured with min_extent: sphere { 0, 1 rotate 45*z } gives -1..1);
+ * after a non-uniform scale and a rotation POV-Ray transforms the corners
+ * of the sphere's box instead, which is looser. */
+static BBox sphere_world_bounds(const Object *o, const Transform *t)
+{
+    const Sphere *s = (const Sphere *)o;
+    double r = fabs(s->radius);
+    Vec3 c = matrix_point(&t->fwd, s->centre);
+    double h[3];
+    for (int i = 0; i < 3; i++) {
+        const double *m = t->fwd.m[i];
+        h[i] = r * sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    }
+    BBox b = {v3(c.x - h[0], c.y - h[1], c.z - h[2]), v3(c.x + h[0], c.y + h[1], c.z + h[2])};
+    return b;
+}
+
 const ObjectClass sphere_class = {
     .name = "sphere",
     .csg = false,
@@ -108,6 +128,7 @@ const ObjectClass sphere_class = {
     .inside = sphere_inside,
     .normal = sphere_normal,
     .bounds = sphere_bounds,
+    .world_bounds = sphere_world_bounds,
     .size = sizeof(Sphere),
     .uv = sphere_uv,
 };

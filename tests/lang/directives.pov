@@ -63,3 +63,25 @@ Rec(2)
 #macro Say(S) #if (1) #debug S #end #end
 #if (0) #debug "no\n" #else Say("else-macro\n") #end
 #switch (9) #case (1) #debug "no\n" #end Say("after-switch\n")
+// A macro called right after a #declare of a string or a block value,
+// with no ';' between them: the name is bound before the macro runs.
+#macro Show(A) #debug concat("[", A, "]\n") #end
+#declare Empty = ""
+Show(Empty)
+#declare Word = "word"
+Show(Word)
+#macro Kind(O) #local Copy = object { O scale 2 } #debug "object passed\n" #end
+#declare Ball = sphere { <0, 0, 0>, 2 }
+Kind(Ball)
+#declare Glow = pigment { rgb 1 }
+#macro Pig(P) #debug "pigment passed\n" #end
+Pig(Glow)
+#declare Joined = concat("a", S("b"))
+Show(Joined)
+#declare Names = array[2] { "p", "q" }
+Show(Names[1])
+#macro Two() 2 #end
+#declare Pair = <1 Two()>;
+#debug concat(vstr(2, Pair, ",", 0, 0), "\n")
+#declare Sum = 1 + Two();
+#debug concat(str(Sum, 0, 0), "\n")
