@@ -207,14 +207,16 @@ static bool read_item(Parser *P, LangFile *f, Value *v, const Token *at)
     return true;
 }
 
-/* #read ( FILE_IDENT , IDENT { , IDENT } ): at the end of the file the
+/* #read ( FILE_IDENT [,] IDENT { [,] IDENT } ): at the end of the file the
  * file is closed and the identifiers left undefined, as POV-Ray does. */
 static void do_read(Parser *P, const Token *d)
 {
     Token open = P->tok;
     lang_expect(P, '(');
     LangFile *f = handle(P, 1);
-    while (lang_accept(P, ',')) {
+    /* The commas are optional, as POV-Ray 3.7 reads them (measured:
+     * #read(G S N) reads two values). */
+    while (lang_accept(P, ',') || P->tok.kind == TOK_IDENT) {
         if (P->tok.kind != TOK_IDENT)
             lang_error(P, "identifier expected in '#read'");
         Intern *name = P->tok.id;
@@ -233,13 +235,18 @@ static void do_read(Parser *P, const Token *d)
     lang_expect_close(P, ')', "#read", &open);
 }
 
-/* #write ( FILE_IDENT , ITEM { , ITEM } )   ITEM = STRING_EXPR | FLOAT | VECTOR */
+/* #write ( FILE_IDENT [,] ITEM { [,] ITEM } )   ITEM = STRING_EXPR | FLOAT | VECTOR */
 static void do_write(Parser *P)
 {
     Token open = P->tok;
     lang_expect(P, '(');
     LangFile *f = handle(P, 0);
-    while (lang_accept(P, ',')) {
+    /* The commas are optional, as POV-Ray 3.7 reads them (measured:
+     * #write(F "b" "c") and #write(F, "d" 1 "e"); the Debian portfolio's
+     * html_gen.inc writes #write(HTMLFile Header1)). */
+    for (;;) {
+        if (!lang_accept(P, ',') && !str_starts(P) && !expr_starts(P))
+            break;
         if (str_starts(P)) {
             fputs(str_parse(P), f->fp);
             continue;

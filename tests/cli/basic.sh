@@ -41,4 +41,25 @@ if [ $rc -eq 0 ] && grep -qx 'V=4.00' "$TMP/err" && grep -qx 'W=-2.50' "$TMP/err
    grep -qx 'pi=3.14' "$TMP/err"; then
     ok "Declare= from the command line and an INI file"
 else bad "Declare=: rc $rc, stderr '$(cat "$TMP/err")'"; fi
+
+# #write and #read with the commas left out: POV-Ray 3.7 writes "abcd1e"
+# here and reads back two values from '"xyz",3,' (measured).
+cat >"$TMP/w.pov" <<'POV'
+#version 3.7;
+#fopen F "w_out.txt" write
+#write(F "a")
+#write(F "b" "c")
+#write(F, "d" 1 "e")
+#fclose F
+#fopen F "w_in.txt" write
+#write(F "\"xyz\",3,")
+#fclose F
+#fopen G "w_in.txt" read
+#read(G S N)
+#debug concat("[", S, str(N, 0, 0), "]\n")
+POV
+run "$PT" -F "$TMP/w.pov"
+if [ $rc -eq 0 ] && [ "$(cat "$TMP/w_out.txt")" = abcd1e ] && grep -qx '\[xyz3\]' "$TMP/err"; then
+    ok "#write/#read without commas"
+else bad "#write/#read without commas: rc $rc, wrote '$(cat "$TMP/w_out.txt" 2>/dev/null)', stderr '$(cat "$TMP/err")'"; fi
 finish
