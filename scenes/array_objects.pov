@@ -1,5 +1,8 @@
 // Isolates: objects stored in an array and placed with object { A[i] }
-// (each use is a copy, so modifiers do not change the array's element).
+// (each use is a copy, so modifiers do not change the array's element),
+// and textures, pigments and finishes taken from array elements
+// (texture { T[i][j] }, pigment { P[i] }, finish { F[i] }), with an
+// initialiser that leaves a comma out (POV-Ray 3.7 allows it).
 #version 3.7;
 #include "colors.inc"
 global_settings { assumed_gamma 1.0 }
@@ -17,4 +20,14 @@ light_source { <-4, 8, -6> color White }
     #declare I = I + 1;
 #end
 object { Shapes[0] scale 0.3 translate <0, 0.3, -1.5> pigment { Yellow } }
+#declare Tex = array[2][2] {
+    { texture { pigment { Red } }, texture { pigment { Green } finish { phong 1 } } }
+    { texture { pigment { Blue } }, texture { pigment { White } } }
+}
+#declare Pig = array[2] { pigment { Orange } pigment { checker Black, White scale 0.1 } }
+#declare Fin = array[1] { finish { ambient 0.4 diffuse 0.3 } }
+sphere { <-1.6, 0.25, -1.3>, 0.25 texture { Tex[0][1] } }
+sphere { <-0.8, 0.25, -1.3>, 0.25 texture { Tex[1][0] } }
+sphere { < 0.8, 0.25, -1.3>, 0.25 pigment { Pig[1] } finish { Fin[0] } }
+sphere { < 1.6, 0.25, -1.3>, 0.25 texture { pigment { Pig[0] } finish { Fin[0] } } }
 plane { y, 0 pigment { checker White, Gray50 } }

@@ -11,7 +11,7 @@
 /* Elements in one array: guards the size computation. */
 #define ARRAY_MAX_ELEMS 100000000
 
-/* INIT(d) = '{' ( INIT(d+1) | RVALUE ) { ',' ... } [','] '}' : fills the
+/* INIT(d) = '{' ( INIT(d+1) | RVALUE ) { [','] ... } [','] '}' : fills the
  * elements of dimension d starting at index base. */
 static void parse_init(Parser *P, Array *a, int d, int base, int stride)
 {
@@ -32,8 +32,10 @@ static void parse_init(Parser *P, Array *a, int d, int base, int stride)
             array_store(P, a, &a->elem[base + i], &v, &at);
         }
         i++;
-        if (!lang_accept(P, ','))
-            break;
+        /* The commas are optional, as POV-Ray 3.7 reads them (measured:
+         * array[3] {1, 2 3}; the Debian sample tiling.pov leaves one out
+         * between two colours). */
+        lang_accept(P, ',');
     }
     if (i < a->dims[d])
         lang_error(P, "too few elements in array initialiser (%d of %d in dimension %d)", i,

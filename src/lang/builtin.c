@@ -226,7 +226,7 @@ bool builtin_is_float(int kind)
     case TOK_STRLEN: case TOK_STRCMP: case TOK_VAL: case TOK_ASC: case TOK_FILE_EXISTS:
     case TOK_DEFINED: case TOK_DIMENSIONS: case TOK_DIMENSION_SIZE: case TOK_SEED:
     case TOK_RAND: case TOK_SELECT: case TOK_DIV: case TOK_BITWISE_AND: case TOK_BITWISE_OR:
-    case TOK_BITWISE_XOR: case TOK_VAXIS_ROTATE: case TOK_CLOCK_DELTA: case TOK_FRAME_NUMBER:
+    case TOK_BITWISE_XOR: case TOK_VAXIS_ROTATE: case TOK_CLOCK_DELTA: case TOK_CLOCK_ON: case TOK_FRAME_NUMBER:
     case TOK_VTURBULENCE: case TOK_MIN_EXTENT: case TOK_MAX_EXTENT:
         return true;
     default:
@@ -322,6 +322,7 @@ Num builtin_call(Parser *P)
     double a[16];
     switch (fn.kind) {
     case TOK_CLOCK_DELTA: return num1(0.0);  /* a single frame, as povray without +KFI/+KFF */
+    case TOK_CLOCK_ON: return num1(0.0);     /* no animation loop (measured: 0 in POV-Ray 3.7 without one) */
     case TOK_FRAME_NUMBER: return num1(0.0);
     case TOK_VTURBULENCE:
         lang_error_at(P, &fn, PT_ERR_UNSUPPORTED, "'vturbulence' is not supported yet (no noise "

@@ -50,7 +50,7 @@
     /* scene-language built-ins (issue 4) */ \
     K(APPEND, "append") K(ARRAY, "array") K(ASC, "asc") K(BITWISE_AND, "bitwise_and") \
     K(BITWISE_OR, "bitwise_or") K(BITWISE_XOR, "bitwise_xor") K(CHR, "chr") \
-    K(CLOCK_DELTA, "clock_delta") K(CONCAT, "concat") K(DEFINED, "defined") \
+    K(CLOCK_DELTA, "clock_delta") K(CLOCK_ON, "clock_on") K(CONCAT, "concat") K(DEFINED, "defined") \
     K(DIMENSION_SIZE, "dimension_size") K(DIMENSIONS, "dimensions") K(DIV, "div") \
     K(FILE_EXISTS, "file_exists") K(FRAME_NUMBER, "frame_number") K(FUNCTION, "function") \
     K(RAND, "rand") K(READ, "read") K(SEED, "seed") K(SELECT, "select") K(STR, "str") \

@@ -9,16 +9,27 @@
 
 #include "lang/lang.h"
 
-/* Binding of the identifier in the lookahead if it has kind k, else NULL
- * (an undeclared identifier is an error here). */
-static const Value *ident_of_kind(Parser *P, ValKind k)
+/* If the lookahead is an identifier of kind k, or names an array of such
+ * values subscripted to one element (`texture { T[i][j] }`, as POV-Ray
+ * 3.7 allows), consume it and return its value; else NULL with nothing
+ * consumed.  An undeclared identifier is an error here. */
+static const Value *take_ident_of_kind(Parser *P, ValKind k)
 {
     if (P->tok.kind != TOK_IDENT)
         return NULL;
     Binding *b = sym_lookup(&P->tok);
     if (!b)
         lang_error(P, "undeclared identifier '%s'", P->tok.str);
-    return b->val.kind == k ? &b->val : NULL;
+    if (b->val.kind == k) {
+        lang_advance(P);
+        return &b->val;
+    }
+    if (b->val.kind == VAL_ARRAY && b->val.p.arr->kind == k) {
+        const Cursor *c = &P->cur[P->ncur - 1];
+        if (c->pos != c->end && P->files[c->file]->toks[c->pos].kind == '[')
+            return array_rvalue(P, b->val.p.arr);
+    }
+    return NULL;
 }
 
 /* "unexpected X in pigment" for a token no rule of the block accepts. */
@@ -98,10 +109,9 @@ static Pigment *list_entry(Parser *P)
 static void pigment_body(Parser *P, const char *block, Pigment *p)
 {
     bool uv = lang_accept(P, TOK_UV_MAPPING); /* may come before the identifier */
-    const Value *id = ident_of_kind(P, VAL_PIGMENT);
+    const Value *id = take_ident_of_kind(P, VAL_PIGMENT);
     if (id) {
         pigment_load(p, id->p.pig);
-        lang_advance(P);
     } else {
         pigment_load(p, &pigment_default);
     }
@@ -216,14 +226,12 @@ Finish *tex_parse_finish(Parser *P)
     /* Built in a working copy whose every byte is defined (padding too),
      * for tex_store_finish's comparison. */
     Finish work, *f = &work;
-    const Value *id = ident_of_kind(P, VAL_FINISH);
+    const Value *id = take_ident_of_kind(P, VAL_FINISH);
     /* A finish block starts from the #default finish (measured on POV-Ray
      * 3.7: under #default { finish { ambient .6 diffuse .2 } } an object's
      * finish { phong .5 } keeps ambient .6 and diffuse .2). */
     const Finish *base = P->def_texture ? texture_finish(P->def_texture) : &finish_default;
     memcpy(f, id ? id->p.fin : base, sizeof *f);
-    if (id)
-        lang_advance(P);
     for (;;) {
         int k = P->tok.kind;
         if (k == '}')
@@ -281,12 +289,11 @@ Texture *tex_parse_texture(Parser *P)
     lang_expect(P, '{');
     lang_enter(P);
     Texture *t = lang_alloc(P, sizeof *t);
-    const Value *id = ident_of_kind(P, VAL_TEXTURE);
     Token use = P->tok;
+    const Value *id = take_ident_of_kind(P, VAL_TEXTURE);
     if (id) {
         *t = *id->p.tex;
         tex_inherit_note(P, t, id->p.tex);
-        lang_advance(P);
     } else {
         *t = texture_default;
     }
@@ -341,10 +348,9 @@ Interior *tex_parse_interior(Parser *P)
     Token open = P->tok;
     lang_expect(P, '{');
     Interior *in = lang_alloc(P, sizeof *in);
-    const Value *id = ident_of_kind(P, VAL_INTERIOR);
+    const Value *id = take_ident_of_kind(P, VAL_INTERIOR);
     if (id) {
         *in = *id->p.inr;
-        lang_advance(P);
     } else {
         *in = interior_default;
         /* POV-Ray's defaults for what scene.c leaves zero. */

@@ -43,3 +43,9 @@
 #declare P1 = function(x, y) { pow(x, y) + sqrt(abs(y)) + sin(x) * cos(y) + atan2(x, y) + mod(x * 10, 3) }
 #for (I, 0, 5) #debug concat(str(P1(I / 3 + 0.1, I - 2.5), 0, 9), " ") #end
 #debug "\n"
+// Array initialisers with commas left out; clock_on without an animation.
+#declare Gaps = array[4] {1, 2 3, -1}
+#debug concat(str(Gaps[1], 0, 0), " ", str(Gaps[2], 0, 0), " ", str(Gaps[3], 0, 0), "\n")
+#declare Grid = array[2][2] { {1 2} {3, 4} }
+#debug concat(str(Grid[1][0], 0, 0), "\n")
+#debug concat("clock_on ", str(clock_on, 0, 0), "\n")
