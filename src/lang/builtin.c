@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "lang/lang.h"
+#include "render/pattern.h" /* vturbulence: the noise is a pure function */
 #include "util/alloc.h"
 
 /* POV-Ray 3.7's random streams: a 32-bit linear congruential generator,
@@ -324,9 +325,29 @@ Num builtin_call(Parser *P)
     case TOK_CLOCK_DELTA: return num1(0.0);  /* a single frame, as povray without +KFI/+KFF */
     case TOK_CLOCK_ON: return num1(0.0);     /* no animation loop (measured: 0 in POV-Ray 3.7 without one) */
     case TOK_FRAME_NUMBER: return num1(0.0);
-    case TOK_VTURBULENCE:
-        lang_error_at(P, &fn, PT_ERR_UNSUPPORTED, "'vturbulence' is not supported yet (no noise "
-                                                  "functions)");
+    case TOK_VTURBULENCE: {
+        /* vturbulence(Lambda, Omega, Octaves, Point): the displacement a
+         * pattern's turbulence 1 gives at Point (measured: the same values
+         * as a gradient pattern's turbulence, to 1e-15; octaves taken as
+         * an integer, below 1 none). */
+        open_paren(P, &open);
+        bool save = P->rel;
+        P->rel = false;
+        Turbulence t = {{1, 1, 1}, 0, 0, 0};
+        t.lambda = expr_float(P);
+        lang_expect(P, ',');
+        t.omega = expr_float(P);
+        lang_expect(P, ',');
+        double oct = expr_float(P);
+        lang_expect(P, ',');
+        Vec3 at = expr_vector(P);
+        P->rel = save;
+        close_paren(P, &fn, &open);
+        t.octaves = oct < 1.0 ? 1 : oct > 10.0 ? 10 : (int)oct;
+        Vec3 d = pattern_turbulence(&t, at);
+        Num n = {3, false, {d.x, d.y, d.z, 0, 0}};
+        return n;
+    }
     case TOK_SEED: floats(P, &fn, a, 1, 1); return num1(new_stream(P, a[0]));
     case TOK_RAND: {
         open_paren(P, &open);

@@ -82,6 +82,37 @@ static double fog_depth(const Fog *f, const Ray *r, double t)
     return (ground_integral(f, h1) - ground_integral(f, h0)) / cosu;
 }
 
+/* The most turb_depth T takes away: the depth never falls below (1 - b) of
+ * itself (measured at turb_depth .7: pixels where it would are (1 - b)). */
+#define FOG_TURB_MAX 1.0
+
+static bool fog_turbulent(const Fog *f)
+{
+    return f->turb.amount.x != 0.0 || f->turb.amount.y != 0.0 || f->turb.amount.z != 0.0;
+}
+
+/* The factor turbulence puts on the fog's depth along a segment of length
+ * t whose attenuation over that length at density 1 is b = exp(-t / D).
+ * Measured (orthographic views of a black plane through a white fog,
+ * 16-bit linear, depth recovered as -D ln(1 - pixel), against povtrace's
+ * renders pixel by pixel): 1 - b min(turb_depth T, 1), T the scalar
+ * turbulence (noise.c; the fog's octaves, omega and lambda) at the
+ * segment's midpoint multiplied component by component by the turbulence
+ * amount.  Each piece was seen separately: linear in turb_depth (.2 to 3,
+ * also -1), b (segments of 1 to 40 units; only t / D counts; for ground
+ * fog too, whose depth is not t), T's octave sum (octaves 1, 2, 6; omega
+ * .25), the point (an amount <1,0,0> varies along x only, <0,1,0> along y
+ * only; the midpoint whatever turb_depth), the cap (pixels past it have
+ * depth (1 - b) of their own). */
+static double fog_turbulence(const Fog *f, const Ray *r, double t, double b)
+{
+    Vec3 q = v3_madd(r->o, r->d, 0.5 * t);
+    Vec3 a = f->turb.amount;
+    q = v3(q.x * a.x, q.y * a.y, q.z * a.z);
+    double k = f->turb_depth * pattern_turbulence_scalar(&f->turb, q);
+    return 1.0 - b * (k > FOG_TURB_MAX ? FOG_TURB_MAX : k);
+}
+
 Rgb atmos_fog(const Scene *s, const Ray *r, double t, Rgb col, double *trans)
 {
     /* Measured (object colour C at depth d, fog colour F with filter fl and
@@ -99,6 +130,10 @@ Rgb atmos_fog(const Scene *s, const Ray *r, double t, Rgb col, double *trans)
             continue;
         double depth = fog_depth(f, r, t);
         double b = exp(-depth / f->distance);
+        if (isfinite(t) && fog_turbulent(f)) {
+            depth *= fog_turbulence(f, r, t, exp(-t / f->distance));
+            b = exp(-depth / f->distance);
+        }
         if (b < f->colour.t)
             b = f->colour.t;
         Rgb fc = colour_rgb(f->colour);

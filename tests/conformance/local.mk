@@ -29,6 +29,7 @@ CONFORMANCE_SCENES = \
 	scenes/finish_crand.pov \
 	scenes/fog.pov \
 	scenes/fog_ground.pov \
+	scenes/fog_turbulence.pov \
 	scenes/gamma_36.pov \
 	scenes/gamma_assumed22.pov \
 	scenes/gamma_default.pov \

@@ -237,7 +237,17 @@ int main(void)
     bad("1 +", "expected but found end of file");
     bad("sin(1,2)", "too many arguments");
     bad("concat(\"a\")", "expression expected but found 'concat'");
-    bad("vturbulence(1, 2, 3, <0, 0, 0>)", "'vturbulence' is not supported yet");
+    /* vturbulence: POV-Ray printed these (str(V.x, 0, 17) ...); octaves
+     * truncated and kept in [1, 10] (2.7 gives 2, 0 gives 1, 12 gives 10). */
+    num("vturbulence(2, 0.5, 3, <0.3, 0.7, 1.1>)", 3, 0.36879472884474335, -0.26346686914614026,
+        -0.1315386044124247, 0, 0);
+    num("vturbulence(2, 0.5, 2.7, <0.3, 0.7, 1.1>)", 3, 0.335731766578895, -0.10700595417497608,
+        -0.05606675193628018, 0, 0);
+    num("vturbulence(2, 0.5, 0, <0.3, 0.7, 1.1>)", 3, 0.35531098758775814, 0.18898704544893438,
+        -0.1143831439353186, 0, 0);
+    num("vturbulence(2, 0.5, 12, <0.3, 0.7, 1.1>)", 3, 0.33944591128878315, -0.2633092322530928,
+        -0.08426423912345249, 0, 0);
+    bad("vturbulence(2, 0.5, 3)", "',' expected");
     {
         /* the depth guard: 10000 nested parentheses must fail cleanly */
         static char deep[20002];

@@ -228,7 +228,26 @@ static void test_atmos(void)
     checkf(c.r, 0.3, "sky: .3 C of the top layer");
     checkf(c.b, 0.2, "sky: (.5 C + .2) of the blue layer beneath");
     checkf(tr, 0.0, "an opaque sky hides an alpha background");
+
+    /* Fog turbulence, against pixels POV-Ray rendered (16-bit linear, a
+     * black plane at distance 10 seen through a white fog of distance 10
+     * from an orthographic camera at the origin): with turbulence
+     * <0,0,1e-6>, octaves 1, turb_depth 1 the pixel was .618799 (no
+     * turbulence: .632121); with <1,0,0> and turb_depth .7 the ray at
+     * x = -1.5 had depth 6.3213, the floor (1 - 1/e) 10. */
     s->sky = NULL;
+    f = (Fog){.type = 1, .distance = 10, .colour = {1, 1, 1, 0, 0}, .up = {0, 1, 0},
+              .turb = {{0, 0, 1e-6}, 1, 0.5, 2.0}, .turb_depth = 1.0};
+    s->fogs = &f;
+    s->n_fogs = 1;
+    tr = 1.0;
+    c = atmos_fog(s, &r, 10.0, rgb(0, 0, 0), &tr);
+    check(fabs(c.r - 0.618799) < 2e-5, "fog turbulence: POV-Ray's pixel .618799");
+    f.turb = (Turbulence){{1, 0, 0}, 6, 0.5, 2.0};
+    f.turb_depth = 0.7;
+    Ray at = {{-1.5, 0, 0}, {0, 0, 1}};
+    c = atmos_fog(s, &at, 10.0, rgb(0, 0, 0), &tr);
+    check(fabs(c.r - (1.0 - exp(-0.63213))) < 2e-5, "fog turbulence: the depth's floor");
     scene_free(s);
 }
 
