@@ -121,6 +121,20 @@ void atmos_parse_fog(Parser *P)
             if (P->tok.kind == TOK_IDENT && !sym_lookup(&P->tok))
                 lang_error(P, "unknown keyword '%s' in fog", P->tok.str);
             if (expr_starts(P)) {
+                /* The fog's colour item: POV-Ray accepts any number of
+                 * 'color' keywords before a colour (Open Babel writes
+                 * 'color color rgb ...'; measured: 'color color color
+                 * color rgb' and 'color color C' parse, and nowhere but
+                 * in fog does a second one). */
+                Token c = P->tok;
+                while (P->tok.kind == TOK_COLOR || P->tok.kind == TOK_COLOUR) {
+                    c = P->tok;
+                    lang_advance(P);
+                    if (!expr_starts(P))
+                        lang_error_at(P, &c, PT_ERR_PARSE, "a colour expected after '%s'", c.str);
+                    if (P->tok.kind != TOK_COLOR && P->tok.kind != TOK_COLOUR)
+                        break;
+                }
                 f.colour = expr_colour(P);
                 break;
             }

@@ -528,6 +528,12 @@ static void primary(Parser *P, Num *out)
     case TOK_COLOR: case TOK_COLOUR:
         lang_enter(P);
         lang_advance(P);
+        /* POV-Ray refuses a second colour keyword here (measured: in a
+         * pigment, a background, a light and a #declare); fog's own
+         * 'color' item takes one before its colour (src/lang/atmos.c). */
+        if (P->tok.kind == TOK_COLOR || P->tok.kind == TOK_COLOUR)
+            lang_error_at(P, &P->tok, PT_ERR_PARSE,
+                          "'%s' twice: POV-Ray accepts 'color color' only in fog", P->tok.str);
         *out = num_from_colour(expr_colour(P));
         lang_leave(P);
         return;
