@@ -162,7 +162,7 @@ static void fc_primary(FC *c)
     Parser *P = c->P;
     Token t = P->tok;
     for (int i = 0; i < c->nparams; i++) {
-        if (t.id && t.id == c->params[i]) {
+        if (t.kind != TOK_NUMBER && t.id && t.id == c->params[i]) {
             lang_advance(P);
             emit(c, FOP_ARG);
             emit(c, i);
@@ -374,7 +374,7 @@ Value func_parse(Parser *P)
         while (P->tok.kind != ')') {
             if (c.nparams && !lang_accept(P, ','))
                 lang_error(P, "',' or ')' expected in the parameters of a function");
-            if (!P->tok.id || P->tok.kind == TOK_NUMBER || P->tok.kind == TOK_STRING)
+            if (P->tok.kind == TOK_NUMBER || P->tok.kind == TOK_STRING || !P->tok.id)
                 lang_error(P, "parameter name expected");
             if (c.nparams == FUNC_MAX_PARAMS)
                 lang_error(P, "a function has at most %d parameters", FUNC_MAX_PARAMS);

@@ -47,15 +47,24 @@ enum {
     DIR_COUNT
 };
 
+/* One token, 32 bytes: every file's whole token array stays in memory
+ * (loops and macros replay it), so its size is the parser's memory on big
+ * exported scenes (48 bytes made the tokens 2/3 of a 108,000-atom ASE
+ * scene's peak).  num and id share their word: a number has no interned
+ * entry, and every other token reads as a NULL or valid id. */
 typedef struct Token {
-    int kind;
-    int sub;         /* DIR_* for TOK_DIRECTIVE */
+    uint16_t kind;   /* a TOK_* (below TOK_KIND_END) or a character */
+    uint16_t sub;    /* DIR_* for TOK_DIRECTIVE */
     int file;        /* index into Parser.files */
     int line, col;   /* 1-based; col counts bytes (a tab is one column) */
-    double num;      /* TOK_NUMBER */
+    union {
+        double num;         /* TOK_NUMBER */
+        struct Intern *id;  /* other kinds: the interned entry of an identifier or
+                               keyword (bindings hang off it), else NULL */
+    };
     const char *str; /* TOK_IDENT/TOK_UNSUPPORTED: interned name; TOK_STRING: text */
-    struct Intern *id; /* TOK_IDENT: the interned entry (bindings hang off it) */
 } Token;
+_Static_assert(TOK_KIND_END <= 65536, "token kinds fit Token.kind");
 
 typedef struct SourceFile {
     char *name;   /* as shown in diagnostics (malloc'd) */

@@ -158,13 +158,14 @@ void lang_advance(Parser *P)
     P->prev_chain = P->tok_chain;
     P->tok_chain = P->chain;
     const Token *t = &c->toks[pos];
-    if (pos != c->end && t->kind != TOK_EOF) {
+    int k;
+    if (pos != c->end && (k = t->kind) != TOK_EOF) {
         c->pos = pos + 1;
         P->tok = *t;
     } else {
         advance_slow(P);
+        k = P->tok.kind;
     }
-    int k = P->tok.kind;
     if (k == '{' || k == '}' || k == TOK_IDENT || k == TOK_DIRECTIVE)
         advance_special(P, protect);
 }
