@@ -19,6 +19,9 @@
 # its own +A0.0 +R8 render gives that floor, printed as "pov floor".
 # Time: each program's own trace seconds (compute only; POV-Ray's start-up
 # of ~0.7 s would swamp 160x120 renders), median of RUNS (3) runs.
+# Then, for each POV-Ray point, whether some povtrace point of the same
+# scene is at least as fast and at least as accurate (the issue's "curve
+# below POV-Ray's everywhere"), listing the points where none is.
 # SCENES="..." limits the scenes, RUNS the repeats.
 # Writes BUILD_DIR/bench/out/speed_accuracy.txt and speed_accuracy.png.
 set -e
@@ -90,6 +93,28 @@ for sc in ${SCENES:-showcase glass_deep checker}; do
     done
     echo "$sc: pov floor (POV-Ray's own +A0.0 +R8 against the reference): RMS $floor"
 done
+# Where povtrace's curve does not lie below POV-Ray's: a POV-Ray point
+# (time t, error e) is covered when some povtrace point of the same scene
+# has time <= t and error <= e (as fast and as accurate, or better).
+echo "dominance: POV-Ray points no povtrace point beats on both time and error:"
+awk '{ s[NR] = $1; set[NR] = $2; pt[NR] = $3; pe[NR] = $4; tt[NR] = $5; te[NR] = $6 }
+     END {
+        bad = 0
+        for (i = 1; i <= NR; i++) {
+            ok = 0
+            for (j = 1; j <= NR; j++)
+                if (s[j] == s[i] && tt[j] <= pt[i] && te[j] <= pe[i]) { ok = 1; break }
+            if (!ok) {
+                # the best povtrace error within POV-Ray'"'"'s time, if any
+                best = -1
+                for (j = 1; j <= NR; j++)
+                    if (s[j] == s[i] && tt[j] <= pt[i] && (best < 0 || te[j] < best)) best = te[j]
+                printf "  %-10s %-12s POV-Ray %.4f s RMS %.6f; povtrace within that time: %s\n",
+                       s[i], set[i], pt[i], pe[i], best < 0 ? "no point" : sprintf("RMS %.6f", best)
+                bad++
+            }
+        }
+        printf "  %d of %d POV-Ray points not beaten%s\n", bad, NR, bad ? "" : ": povtrace lies below everywhere" }' "$tmp/data"
 } | tee "$out/speed_accuracy.txt"
 
 if bench_need gnuplot gnuplot-nox && [ -s "$tmp/data" ]; then
