@@ -198,4 +198,8 @@ void sample_row_corners(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0
 void sample_row_method2(const RenderCtx *ctx, RenderCounters *cnt, int y, int x0, int x1,
                         const Sample *corners, float *rgba);
 
+/* Colour `col` after `dist` through interior `in` (its fade_distance,
+ * fade_power and fade_colour; unchanged when fading is off).  trace.c. */
+Rgb render_interior_fade(const Interior *in, double dist, Rgb col);
+
 #endif /* PT_RENDER_H */

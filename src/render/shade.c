@@ -127,6 +127,41 @@ typedef struct Feeler {
     const Object **blocker; /* the light's shadow cache slot, or NULL */
 } Feeler;
 
+/* Most crossings of one object whose inside stretches fade a feeler. */
+#define FEELER_FADE_HITS 16
+
+/* The fading of the object's interior over the stretches of the feeler
+ * inside it, each stretch on its own, from a crossing that enters to the
+ * next: POV-Ray 3.7 fades shadows too (measured: light through 0.5 of an
+ * interior of fade_distance .25, fade_power 1 arrives at 1/3), but not
+ * along the stretch a feeler starts inside, before its first crossing
+ * (scenes/interior_fade: 14.6 % of pixels off POV-Ray with that stretch
+ * faded, 0.3 % without).  The light is taken to lie outside: an odd
+ * number of crossings means the feeler starts inside. */
+static void feeler_fade(Feeler *f)
+{
+    int n = f->hl.n;
+    if (n < 2 || n > FEELER_FADE_HITS)
+        return;
+    const Object *o = f->hl.hits[0].obj;
+    const Interior *in = o->interior;
+    if (!in || !(in->fade_distance > 0.0 && in->fade_power > 0.0))
+        return;
+    double t[FEELER_FADE_HITS];
+    for (int k = 0; k < n; k++) {
+        double v = f->hl.hits[k].t;
+        int j = k;
+        while (j > 0 && t[j - 1] > v) {
+            t[j] = t[j - 1];
+            j--;
+        }
+        t[j] = v;
+    }
+    double len = v3_len(f->r->d);
+    for (int k = n % 2; k + 1 < n; k += 2)
+        f->lc = render_interior_fade(in, (t[k + 1] - t[k]) * len, f->lc);
+}
+
 /* BVH visitor: filter the light by every crossing of object o; true (stop)
  * once nothing gets through. */
 static bool feeler_visit(void *vf, const Object *o)
@@ -159,6 +194,7 @@ static bool feeler_visit(void *vf, const Object *o)
         if (rgb_max(f->lc) <= 0.0)
             return true;
     }
+    feeler_fade(f);
     return false;
 }
 

@@ -321,21 +321,65 @@ static bool surface_blendable(const SurfaceTex *st, int n)
     return true;
 }
 
+/* fade_power at and above which the attenuation is exponential (POV-Ray
+ * 3.7's manual; measured: fade_distance 2, fade_power 1000 gives exp(-1/2)
+ * through a slab of 1). */
+#define FADE_POWER_EXPONENTIAL 1000.0
+
+/* Colour `col` seen through `dist` of interior `in`, x = dist / fade_distance, f = fade_colour (measured on POV-Ray 3.7
+ * with slabs 1..3 units thick, to 1e-6):
+ *  - below FADE_POWER_EXPONENTIAL each channel keeps f + a (1 - f) with
+ *    a = 1 / (1 + x^fade_power) (a = .5, .2, .366 for the slabs; f = <1,
+ *    .5, 0> gives 1, .75, .5 at a = .5);
+ *  - from it on, exp(-x (1 - f)) (fade_distance 2 through 1: exp(-1/2),
+ *    and exp(-1/4) for a channel of f = .5).
+ * Off unless both fade_distance and fade_power are positive. */
+Rgb render_interior_fade(const Interior *in, double dist, Rgb col)
+{
+    if (!(in->fade_distance > 0.0 && in->fade_power > 0.0))
+        return col;
+    double x = dist / in->fade_distance;
+    Rgb f = in->fade_colour;
+    if (in->fade_power >= FADE_POWER_EXPONENTIAL)
+        return rgb(col.r * exp(-x * (1.0 - f.r)), col.g * exp(-x * (1.0 - f.g)),
+                   col.b * exp(-x * (1.0 - f.b)));
+    double a = 1.0 / (1.0 + pow(x, in->fade_power));
+    return rgb(col.r * (f.r + a * (1.0 - f.r)), col.g * (f.g + a * (1.0 - f.g)),
+               col.b * (f.b + a * (1.0 - f.b)));
+}
+
+static Rgb trace_hit(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                     int level, double weight, const MediumStack *media, unsigned skip_flags,
+                     double *trans, double *dist);
+
 Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                  int level, double weight, const MediumStack *media, unsigned skip_flags,
                  double *trans)
+{
+    double dist;
+    Rgb col = trace_hit(ctx, cnt, r, tmin, level, weight, media, skip_flags, trans, &dist);
+    return media->n ? render_interior_fade(media->in[media->n - 1], dist, col) : col;
+}
+
+/* render_trace without the interior's fade; *dist: how far the ray went
+ * (infinite when it met nothing). */
+static Rgb trace_hit(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                     int level, double weight, const MediumStack *media, unsigned skip_flags,
+                     double *trans, double *dist)
 {
     const Scene *s = ctx->scene;
     cnt->rays++;
     Hit h;
     /* Fog lies over segments through the air only (not inside objects). */
     bool fog = s->n_fogs > 0 && media->n == 0 && !ctx->fog_off;
+    *dist = INFINITY;
     if (!render_nearest(ctx, cnt, r, tmin, skip_flags, &h)) {
         /* Premultiplied by alpha, as pt_render's buffer is (povtrace.h). */
         Rgb bg = atmos_background(s, r->d, trans);
         return fog ? atmos_fog(s, r, INFINITY, bg, trans) : bg;
     }
     const Object *o = h.obj;
+    *dist = h.t * v3_len(r->d);
     Vec3 p = v3_madd(r->o, r->d, h.t);
     Vec3 n = object_normal(&h, p);
     bool entering = v3_dot(n, r->d) < 0.0;

@@ -33,6 +33,7 @@ CONFORMANCE_SCENES = \
 	scenes/gamma_36.pov \
 	scenes/gamma_assumed22.pov \
 	scenes/gamma_default.pov \
+	scenes/interior_fade.pov \
 	scenes/lights.pov \
 	scenes/light_area.pov \
 	scenes/light_area_adaptive.pov \

@@ -12,6 +12,7 @@
 #include "povtrace.h"
 #include "scene/ptscene.h"
 #include "scene/scene.h"
+#include "render/render.h"
 
 #include "check.h"
 
@@ -391,8 +392,43 @@ static void test_legacy_opacity(void)
     scene_free(s);
 }
 
+/* Interior fading against the values POV-Ray 3.7 gave through slabs
+ * (File_Gamma 1, 16-bit: .5000, .2, .36602, .60653, .77881, .04979). */
+static void test_interior_fade(void)
+{
+    Interior in = interior_default;
+    Rgb one = {1, 1, 1};
+    Rgb c = render_interior_fade(&in, 5.0, one);
+    check(c.r == 1 && c.g == 1 && c.b == 1, "no fading by default");
+    in.fade_distance = 1;
+    in.fade_power = 1;
+    c = render_interior_fade(&in, 1.0, one);
+    check(fabs(c.r - 0.5) < 1e-12 && fabs(c.b - 0.5) < 1e-12, "half at fade_distance");
+    in.fade_power = 2;
+    c = render_interior_fade(&in, 2.0, one);
+    check(fabs(c.g - 0.2) < 1e-12, "power 2 through 2");
+    in.fade_power = 0.5;
+    c = render_interior_fade(&in, 3.0, one);
+    check(fabs(c.g - 0.36602) < 1e-5, "power 1/2 through 3");
+    in.fade_power = 1;
+    in.fade_colour = (Rgb){1, 0.5, 0};
+    c = render_interior_fade(&in, 1.0, one);
+    check(c.r == 1 && fabs(c.g - 0.75) < 1e-12 && fabs(c.b - 0.5) < 1e-12, "fade_color tints");
+    in.fade_distance = 2;
+    in.fade_power = 1000;
+    c = render_interior_fade(&in, 1.0, one);
+    check(c.r == 1 && fabs(c.g - 0.77881) < 1e-5 && fabs(c.b - 0.60653) < 1e-5,
+          "exponential from fade_power 1000, tinted per channel");
+    in.fade_distance = 1;
+    in.fade_colour = (Rgb){0, 0, 0};
+    c = render_interior_fade(&in, 3.0, (Rgb){0.5, 1, 2});
+    check(fabs(c.r - 0.5 * 0.04979) < 1e-5 && fabs(c.b - 2 * 0.04979) < 1e-5,
+          "scales the colour it is given");
+}
+
 int main(void)
 {
+    test_interior_fade();
     test_legacy_opacity();
     test_media();
     test_spotlight();
