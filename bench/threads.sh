@@ -31,6 +31,7 @@ base=$(grep -v '^#' "$src/reference/SWITCHES" | grep -v '^[[:space:]]*$' | head 
 one() {
     name=$1 scene=$2 t=$3
     shift 3
+    : >"$tmp/log" # runcmd -o appends
     set -- $(cd "$(dirname "$scene")" && "$R" -o "$tmp/log" 1 "$b/povtrace" +I"$scene" \
              +O"$tmp/$name.$t.png" +L"$(dirname "$scene")" +L"$povinc" "$@" +WT"$t" +V)
     tr=$(awk '/^Trace Time/ {print $3}' "$tmp/log")
@@ -65,7 +66,7 @@ scene() {
     awk -v s="$name" -v a="$1" -v am="$2" -v c="$3" -v cm="$4" -v l0="$l0" \
         -v l1="$(cut -d' ' -f1 /proc/loadavg)" -v same="$same" 'BEGIN {
         printf "%-22s %8.3f %8.3f %8.3f %8.3f %7.2f %7.2f  %5s-%-5s %s\n", s, a, am, c, cm,
-               c > 0 ? a / c : 0, cm > 0 ? am / cm : 0, l0, l1, same }'
+               (c > 0 ? a / c : 0), (cm > 0 ? am / cm : 0), l0, l1, same }'
 }
 
 {
