@@ -271,6 +271,20 @@ static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r
                 tr.d = v3_norm(v3_add(v3_scale(r->d, eta), v3_scale(n, eta * cosv - sqrt(k))));
             }
         }
+        /* conserve_energy: what is filtered and transmitted is scaled by
+         * what the reflection leaves over, 1 - reflection per channel
+         * (measured on POV-Ray 3.7: boxes of reflection .3 and of
+         * reflection { .1, .6 } seen head on pass .7^2 and .9^2 of what
+         * they pass without it, one factor per surface; fresnel slabs
+         * match at 0, 30 and 60 degrees, but a fresnel glass sphere with
+         * conserve_energy is 3.2 % of pixels off, cause not found). */
+        if (fn->conserve_energy && !tir) {
+            double eta = n1 / n2;
+            Rgb ra = reflection_amount(fn, prgb, cosv, eta);
+            tf = rgb(tf.r * (1.0 - ra.r), tf.g * (1.0 - ra.g), tf.b * (1.0 - ra.b));
+            tw = weight * rgb_max(tf);
+            transmit = render_grey(tf) > adc && tw > adc;
+        }
     }
 
     /* Reflection, except under total internal reflection, where the

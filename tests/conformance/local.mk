@@ -19,6 +19,7 @@ CONFORMANCE_SCENES = \
 	scenes/camera_v31.pov \
 	scenes/checker.pov \
 	scenes/coincident_faces.pov \
+	scenes/conserve_energy.pov \
 	scenes/colors_inc.pov \
 	scenes/colour_map_unordered.pov \
 	scenes/default_csg.pov \
