@@ -79,8 +79,11 @@ conformance-table:
 # The harness's own test (synthetic images with known differences).
 TESTS += tests/conformance/selftest.sh
 EXTRA_DIST += tests/conformance/selftest.sh
-# The references must still be POV-Ray's renders of the scenes as committed.
-TESTS += tests/conformance/refs-current.sh
-EXTRA_DIST += tests/conformance/refs-current.sh
+# The references must still be POV-Ray's renders of the scenes as committed
+# (in three shares run side by side: one test took up to 447 s under load).
+TESTS += tests/conformance/refs-current-1.sh tests/conformance/refs-current-2.sh \
+	tests/conformance/refs-current-3.sh
+EXTRA_DIST += tests/conformance/refs-current.sh tests/conformance/refs-current-1.sh \
+	tests/conformance/refs-current-2.sh tests/conformance/refs-current-3.sh
 # povtrace's renders and the difference images, kept for debugging.
 CLEANFILES += conformance/*.png
