@@ -278,6 +278,19 @@ static void warn_at(Parser *P, const Token *d, const char *m)
     send(P, PT_MSG_WARNING, t);
 }
 
+void lang_warn_unrendered(Parser *P, const Token *at, const char *what)
+{
+    for (int i = 0; i < P->n_unrendered; i++)
+        if (P->unrendered[i] == what)
+            return;
+    if (P->n_unrendered < LANG_MAX_UNRENDERED)
+        P->unrendered[P->n_unrendered++] = what;
+    size_t n = strlen(what) + 64;
+    char *m = lang_tmp_alloc(P, n);
+    snprintf(m, n, "%s is read but not rendered yet (further uses not reported)", what);
+    warn_at(P, at, m);
+}
+
 void dirio_directive(Parser *P, const Token *d)
 {
     switch (d->sub) {

@@ -96,6 +96,9 @@ struct PtFunc;
 
 /* A numeric expression value: dim 1 is a float, 2..5 a vector; a colour
  * always has dim 5. */
+/* Kinds of read-but-unrendered features warned about once each. */
+#define LANG_MAX_UNRENDERED 16
+
 typedef struct Num {
     int dim;
     bool colour;
@@ -253,6 +256,8 @@ typedef struct Parser {
                                   vector literal or in a list of arguments) */
     const char *expect;        /* "float", "vector", "colour": for type errors */
     bool version_set;          /* a #version was given */
+    const char *unrendered[LANG_MAX_UNRENDERED]; /* features warned about */
+    int n_unrendered;
     bool gamma_set;            /* assumed_gamma was given */
     unsigned *rng;             /* seed() streams: LCG states (malloc'd) */
     int nrng, caprng;
@@ -382,6 +387,10 @@ void macro_define(Parser *P, const Token *d);
 /* Expand a call of m; the lookahead is the name; on return it is the
  * first token of the body. */
 void macro_invoke(Parser *P, const Macro *m);
+/* Warn once per parse (a "file:line:col: warning:" message at `at`) that
+ * `what` ("'caustics'") is accepted but has no effect on the picture yet;
+ * `what` must be a string literal (the once-only test compares pointers). */
+void lang_warn_unrendered(Parser *P, const Token *at, const char *what);
 /* If the lookahead is a macro name held by a #declare (P->decl_held),
  * expand it now: the lookahead becomes the first token of its body. */
 void lang_release_held(Parser *P);

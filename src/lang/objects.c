@@ -103,7 +103,10 @@ static bool parse_modifier(Parser *P, Object **op)
     case TOK_NO_IMAGE: (*op)->flags |= OBJ_NO_IMAGE; break;
     case TOK_NO_REFLECTION: (*op)->flags |= OBJ_NO_REFLECTION; break;
     case TOK_NO_RADIOSITY: (*op)->flags |= OBJ_NO_RADIOSITY; break;
-    case TOK_DOUBLE_ILLUMINATE: (*op)->flags |= OBJ_DOUBLE_ILLUMINATE; break;
+    case TOK_DOUBLE_ILLUMINATE:
+        lang_warn_unrendered(P, &P->tok, "'double_illuminate'");
+        (*op)->flags |= OBJ_DOUBLE_ILLUMINATE;
+        break;
     case TOK_INVERSE: o->flags ^= OBJ_INVERSE; break;
     case TOK_HOLLOW:
         lang_advance(P);
