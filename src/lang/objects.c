@@ -67,6 +67,17 @@ static void set_pigment(Parser *P, Object *o)
     o->texture = t;
 }
 
+/* An interior put on an object (at `at`) with what is not rendered yet:
+ * warned about there, not where it is declared (glass.inc declares
+ * interiors with caustics and dispersion that a scene may never use). */
+static void warn_interior(Parser *P, const Interior *in, const Token *at)
+{
+    if (in->caustics != 0.0)
+        lang_warn_unrendered(P, at, "'caustics'");
+    if (in->dispersion != 1.0)
+        lang_warn_unrendered(P, at, "'dispersion'");
+}
+
 /* MODIFIER = PIGMENT | FINISH | TEXTURE | INTERIOR | MATERIAL | TRANSFORM_ITEM
  *          | no_shadow | no_image | no_reflection | no_radiosity | double_illuminate
  *          | hollow [BOOL] | inverse
@@ -93,12 +104,19 @@ static bool parse_modifier(Parser *P, Object **op)
             tex_check_usable(P, m->tex, &use);
             o->texture = m->tex;
         }
-        if (m->inr)
+        if (m->inr) {
             o->interior = m->inr;
+            warn_interior(P, m->inr, &use);
+        }
         return true;
     }
     case TOK_NORMAL: lang_error(P, "'normal' is not supported yet");
-    case TOK_INTERIOR: o->interior = tex_parse_interior(P); return true;
+    case TOK_INTERIOR: {
+        Token at = P->tok;
+        o->interior = tex_parse_interior(P);
+        warn_interior(P, o->interior, &at);
+        return true;
+    }
     case TOK_NO_SHADOW: (*op)->flags |= OBJ_NO_SHADOW; break;
     case TOK_NO_IMAGE: (*op)->flags |= OBJ_NO_IMAGE; break;
     case TOK_NO_REFLECTION: (*op)->flags |= OBJ_NO_REFLECTION; break;

@@ -372,20 +372,8 @@ Interior *tex_parse_interior(Parser *P)
         case TOK_IOR: in->ior = expr_float(P); break;
         case TOK_FADE_DISTANCE: in->fade_distance = expr_float(P); break;
         case TOK_FADE_POWER: in->fade_power = expr_float(P); break;
-        case TOK_CAUSTICS: {
-            Token at = P->prev;
-            in->caustics = expr_float(P);
-            if (in->caustics != 0.0)
-                lang_warn_unrendered(P, &at, "'caustics'");
-            break;
-        }
-        case TOK_DISPERSION: {
-            Token at = P->prev;
-            in->dispersion = expr_float(P);
-            if (in->dispersion != 1.0)
-                lang_warn_unrendered(P, &at, "'dispersion'");
-            break;
-        }
+        case TOK_CAUSTICS: in->caustics = expr_float(P); break;
+        case TOK_DISPERSION: in->dispersion = expr_float(P); break;
         case TOK_DISPERSION_SAMPLES: in->dispersion_samples = (int)expr_float(P); break;
         default: in->fade_colour = colour_rgb(expr_colour(P)); break;
         }

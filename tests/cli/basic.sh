@@ -67,7 +67,7 @@ else bad "#write/#read without commas: rc $rc, wrote '$(cat "$TMP/w_out.txt" 2>/
 printf '#version 3.7;\nsphere { 0, 1 pigment { rgbf 1 } interior { caustics 1 dispersion 1.1 } double_illuminate }\nsphere { 0, 1 interior { caustics 0.5 } }\n' >"$TMP/u.pov"
 run "$PT" -F "$TMP/u.pov"
 if [ $rc -eq 0 ] && [ "$(grep -c 'is read but not rendered yet' "$TMP/err")" -eq 3 ] &&
-   grep -q "u.pov:2:45: warning: 'caustics' is read but not rendered yet" "$TMP/err"; then
+   grep -q "u.pov:2:34: warning: 'caustics' is read but not rendered yet" "$TMP/err"; then
     ok "caustics, dispersion and double_illuminate warned about once each"
 else bad "unrendered warnings: rc $rc, stderr '$(cat "$TMP/err")'"; fi
 finish
