@@ -210,13 +210,14 @@ void bicubic_set_uv(Object *o, const double uv[4][2])
 
 static BBox bicubic_bounds(const Object *o) { return ((const Bicubic *)o)->box; }
 
-/* With flatness > 0 the pieces depend on the world-space control points:
- * cut the patch again under its final transform.  Out of memory keeps the
- * object-space cut (a valid tessellation, cut as if untransformed). */
+/* The pieces (with flatness > 0) and the corner normals depend on the
+ * world-space control points: cut the patch again under its final
+ * transform.  Out of memory keeps the object-space cut (a valid
+ * tessellation, cut as if untransformed). */
 static void bicubic_prepare(Object *o)
 {
     Bicubic *b = (Bicubic *)o;
-    if (b->exact || !(b->flatness > 0.0) || o->trans == b->tess_trans)
+    if (b->exact || o->trans == b->tess_trans)
         return;
     (void)bicubic_tessellate(b, b->arena, o->trans);
 }

@@ -15,6 +15,14 @@
  * scaled by 0.6 is cut as one of 0.6 times the height): the walk runs on
  * the world-space net, the pieces' corners are object-space points.
  *
+ * Corner normals (measured by fitting POV-Ray's shading normals over a
+ * single piece to a blend of its corners' normals): the unit world-space
+ * cross(dS/du, dS/dv), blended by the hit's barycentric weights; where it
+ * vanishes (a collapsed edge of the net, as at the teapot's lid) POV-Ray
+ * takes the world +x axis, whatever the patch's orientation.  They are
+ * stored so that the object-to-world normal transform gives exactly those
+ * world vectors (fwd^T n), so the blend is POV-Ray's under any transform.
+ *
  * Piece corners lie on the grid of the finest subdivision (2^u_steps x
  * 2^v_steps cells); corners shared by pieces are stored once, evaluated on
  * the exact surface, so pieces that do share an edge are watertight. */
@@ -31,9 +39,27 @@
  * patch's squared size, squared) counts as degenerate: the corners that
  * span it coincide or are collinear. */
 #define TESS_DEGENERATE_REL 1e-20
+/* POV-Ray's normal at a corner where the surface normal vanishes (world
+ * space; measured). */
+static const Vec3 TESS_DEGENERATE_NORMAL = {1.0, 0.0, 0.0};
 /* Boxes are padded by this fraction of the patch size, so rounding in the
  * slab test never rejects a piece whose triangle the ray touches. */
 #define TESS_BOX_PAD 1e-9
+
+/* The corner normal at (u, v) as stored (see the top of the file): the
+ * world unit normal, or TESS_DEGENERATE_NORMAL when its squared length is
+ * below TESS_DEGENERATE_REL * wsize2^2, carried back by fwd^T. */
+static Vec3 corner_normal(const Vec3 cp[16], double u, double v, const Transform *tr,
+                          double wsize2)
+{
+    Vec3 du, dv;
+    bicubic_eval(cp, u, v, &du, &dv);
+    Vec3 n = v3_cross(du, dv);
+    if (tr)
+        n = matrix_normal(&tr->inv, n);
+    n = v3_dot(n, n) > TESS_DEGENERATE_REL * wsize2 * wsize2 ? v3_norm(n) : TESS_DEGENERATE_NORMAL;
+    return tr ? matrix_normal(&tr->fwd, n) : n;
+}
 
 static Vec3 mid(Vec3 a, Vec3 b) { return v3_scale(v3_add(a, b), 0.5); }
 
@@ -208,7 +234,7 @@ bool bicubic_tessellate(Bicubic *b, Arena *a, const Transform *tr)
             continue;
         double u = (double)(g / (size_t)w) / b->nu, v = (double)(g % (size_t)w) / b->nv;
         b->pts[k] = bicubic_eval(b->cp, u, v, NULL, NULL);
-        b->nrm[k] = bicubic_normal_at(b->cp, u, v, size2);
+        b->nrm[k] = corner_normal(b->cp, u, v, tr, t.size2);
     }
     t.fill = true;
     t.npiece = 0;

@@ -47,6 +47,7 @@ CONFORMANCE_SCENES = \
 	scenes/no_shadow.pov \
 	scenes/patch_flatness_both.pov \
 	scenes/patch_flatness_one.pov \
+	scenes/patch_flatness_teapot.pov \
 	scenes/pattern_agate.pov \
 	scenes/pattern_agate_turb.pov \
 	scenes/pattern_default_maps.pov \

@@ -158,6 +158,40 @@ int main(void)
     }
     printf("piece counts: %d of %zu cases differ from POV-Ray's\n", bad,
            sizeof cases / sizeof cases[0]);
+
+    /* 3. Corner normals at a collapsed corner: POV-Ray's shading normals
+     * over a one-piece quarter dome fit a blend of the corners' normals in
+     * which the apex's is the world +x axis, also after `rotate y*90`
+     * (fitted to 1e-7).  Hit at the apex corner of triangle 0 (weight 1). */
+    {
+        Arena a;
+        arena_init(&a);
+        make_net(NET_APEX_ROW, cp);
+        Object *o = bicubic_new(&a, cp, 1, 0.0, 0, 0);
+        Transform *t = arena_alloc(&a, sizeof *t);
+        check(o && t, "allocation");
+        if (o && t) {
+            Hit h = {1.0, o, 0, 0.0, 0.0};
+            Vec3 n = object_normal(&h, cp[0]);
+            check(v3_len(v3_sub(n, v3(1, 0, 0))) < 1e-12, "collapsed corner: world +x");
+            transform_identity(t);
+            transform_rotate(t, v3(0, 90, 0));
+            object_transform(&a, o, t);
+            object_prepare(o);
+            Vec3 nr = object_normal(&h, matrix_point(&o->trans->fwd, cp[0]));
+            check(v3_len(v3_sub(nr, v3(1, 0, 0))) < 1e-12, "rotated: still world +x");
+            /* A regular corner turns with the patch: (u, v) = (1, 0). */
+            Hit h1 = {1.0, o, 0, 1.0, 0.0};
+            Vec3 du, dv;
+            bicubic_eval(cp, 1.0, 0.0, &du, &dv);
+            Vec3 want = v3_norm(matrix_normal(&o->trans->inv, v3_cross(du, dv)));
+            Vec3 got = object_normal(&h1, matrix_point(&o->trans->fwd, cp[12]));
+            check(v3_len(v3_sub(got, want)) < 1e-9, "rotated: regular corners turn");
+            printf("collapsed corner normal (%.3f %.3f %.3f), rotated (%.3f %.3f %.3f)\n", n.x, n.y,
+                   n.z, nr.x, nr.y, nr.z);
+        }
+        arena_free(&a);
+    }
     printf("%d checks, %d failures\n", checks, failures);
     return failures ? 1 : 0;
 }
