@@ -191,9 +191,11 @@ void imagemap_parse(Parser *P, Pigment *p)
         if (lang_accept(P, TOK_MAP_TYPE)) {
             Token vt = P->tok;
             double v = expr_float(P);
-            if (v != 0.0)
+            if (v != 0.0 && v != 1.0 && v != 2.0 && v != 5.0)
                 lang_error_at(P, &vt, PT_ERR_PARSE,
-                              "map_type %g is not supported yet (0, planar, is)", v);
+                              "map_type %g is not supported (0 planar, 1 spherical, 2 "
+                              "cylindrical and 5 torus are)",
+                              v);
             map_type = (int)v;
         } else if (lang_accept(P, TOK_ONCE)) {
             once = true;

@@ -11,7 +11,22 @@
  *  - interpolate 4: the four pixel centres around the point weighted by
  *    1 / squared distance (18 points agree to 2e-3, rounding of the
  *    16-bit file).
- * Filter and transmit are blended with the colour. */
+ * Filter and transmit are blended with the colour.
+ *
+ * map_type 1, 2, 5 wrap the image around the origin (measured with 16-bit
+ * renders of a 256x128 image whose pixels code their own column and row,
+ * the hit point read back from gradient x/y/z renders of the same views;
+ * every sampled pixel agrees except where a point lies within 1/100 of a
+ * pixel of a column or row boundary):
+ *  - 1, spherical: x = atan2(z, x) / 2pi in [0, 1) (column 0 starts on +x
+ *    and the image runs toward +z), y = asin(y / |p|) / pi + 1/2 (row 0 at
+ *    the north pole, +y);
+ *  - 2, cylindrical: x as spherical, y = the point's y, repeating with
+ *    period 1 (or, with `once`, nothing outside [0, 1));
+ *  - 5, torus: x as spherical, y = atan2(y, sqrt(x^2 + z^2) - 1) / 2pi
+ *    + 1/2 (the angle around a tube of major radius 1: the outer equator at
+ *    the image's middle row, the top of the tube above it);
+ * the planar lookup then runs on (x, y). */
 #include <math.h>
 
 #include "render/pattern.h"
@@ -51,9 +66,32 @@ static void add_pixel(double acc[5], const float *p, double w)
         acc[k] += w * p[k];
 }
 
+/* The planar image coordinates of point p under the image's map_type. */
+static void map_coords(const ImageMap *im, Vec3 p, double *x, double *y)
+{
+    if (im->map_type == IMAGE_MAP_PLANAR) {
+        *x = p.x;
+        *y = p.y;
+        return;
+    }
+    double u = (p.x == 0.0 && p.z == 0.0) ? 0.0 : atan2(p.z, p.x) / (2.0 * M_PI);
+    *x = u - floor(u);
+    if (im->map_type == IMAGE_MAP_SPHERICAL) {
+        double r = v3_len(p);
+        *y = r > 0.0 ? asin(fmax(-1.0, fmin(1.0, p.y / r))) / M_PI + 0.5 : 0.5;
+    } else if (im->map_type == IMAGE_MAP_CYLINDRICAL) {
+        *y = p.y;
+    } else { /* IMAGE_MAP_TORUS */
+        double rr = sqrt(p.x * p.x + p.z * p.z) - 1.0;
+        *y = (rr == 0.0 && p.y == 0.0) ? 0.5 : atan2(p.y, rr) / (2.0 * M_PI) + 0.5;
+    }
+}
+
 Colour pattern_image_colour(const ImageMap *im, Vec3 p)
 {
-    double x = snap(p.x), y = snap(p.y);
+    double mx, my;
+    map_coords(im, p, &mx, &my);
+    double x = snap(mx), y = snap(my);
     if (im->once && (x < 0.0 || x >= 1.0 || y < 0.0 || y >= 1.0))
         return colour(0, 0, 0, 0, 1);
     x -= floor(x);

@@ -80,10 +80,18 @@ typedef enum PigmentKind {
  * px holds width*height*5 floats per pixel r g b filter transmit, linear
  * (the file's gamma decoded at parse time), row 0 the top of the image.
  * map_type 0 (planar): the image fills x, y in [0, 1]^2, repeated over the
- * plane unless `once` (outside it: transmit 1), looked up along -z.
+ * plane unless `once` (outside it: transmit 1), looked up along -z;
+ * 1 (spherical), 2 (cylindrical), 5 (torus) wrap it around the origin's
+ * y axis first (imagemap.c).
  * interpolate 0: the nearest pixel, 2: bilinear between pixel centres,
  * 4: the 4 nearest pixel centres weighted by inverse squared distance
  * (both measured on POV-Ray 3.7, see imagemap.c).  Immutable; shared. */
+enum {
+    IMAGE_MAP_PLANAR = 0,
+    IMAGE_MAP_SPHERICAL = 1,
+    IMAGE_MAP_CYLINDRICAL = 2,
+    IMAGE_MAP_TORUS = 5
+};
 typedef struct ImageMap {
     int width, height;
     const float *px;

@@ -64,6 +64,51 @@ int main(void)
     }
     expect_rgb(pattern_image_colour(&im, v3(0.75, 0.25, 0)), 1, 1, 1, "norm dist at a centre");
 
+    /* map_type 1, 2, 5 (measured on POV-Ray 3.7, see imagemap.c): a 4x2
+     * image whose pixels are told apart by their red (column) and green
+     * (row 0 top: 0, row 1: 1). */
+    {
+        float mp[8 * 5];
+        for (int j = 0; j < 2; j++)
+            for (int i = 0; i < 4; i++) {
+                float *q = mp + 5 * (j * 4 + i);
+                q[0] = (float)i;
+                q[1] = (float)j;
+                q[2] = q[3] = q[4] = 0.0f;
+            }
+        ImageMap m = {.width = 4, .height = 2, .px = mp, .map_type = IMAGE_MAP_SPHERICAL};
+        static const struct {
+            int type;
+            double x, y, z;
+            int col, row;
+            const char *what;
+        } pts[] = {
+            {IMAGE_MAP_SPHERICAL, 1, 0.1, 0, 0, 0, "spherical: column 0 starts on +x, north half"},
+            {IMAGE_MAP_SPHERICAL, -0.01, 0.1, 1, 1, 0, "spherical: +z is a quarter turn on"},
+            {IMAGE_MAP_SPHERICAL, -1, -0.1, 0.01, 1, 1, "spherical: -x, south half"},
+            {IMAGE_MAP_SPHERICAL, -1, -0.1, -0.01, 2, 1, "spherical: past -x"},
+            {IMAGE_MAP_SPHERICAL, 0.01, 0.1, -1, 3, 0, "spherical: -z, last column"},
+            {IMAGE_MAP_SPHERICAL, 0.2, 5, 0.1, 0, 0, "spherical: near the north pole, row 0"},
+            {IMAGE_MAP_CYLINDRICAL, 3, 0.75, 0.1, 0, 0, "cylindrical: y .75, row 0"},
+            {IMAGE_MAP_CYLINDRICAL, 3, 1.25, 0.1, 0, 1, "cylindrical: y repeats with period 1"},
+            {IMAGE_MAP_CYLINDRICAL, -2, -0.25, -0.1, 2, 0, "cylindrical: y -.25 is .75"},
+            {IMAGE_MAP_TORUS, 1.3, 0.1, 0.01, 0, 0, "torus: outer rim, above"},
+            {IMAGE_MAP_TORUS, 1.3, -0.1, 0.01, 0, 1, "torus: outer rim, below"},
+            {IMAGE_MAP_TORUS, -0.01, 0.01, 0.7, 1, 0, "torus: inner rim, just above: row 0"},
+            {IMAGE_MAP_TORUS, -0.01, -0.01, 0.7, 1, 1, "torus: inner rim, just below: row 1"},
+        };
+        for (size_t k = 0; k < sizeof pts / sizeof pts[0]; k++) {
+            m.map_type = pts[k].type;
+            expect_rgb(pattern_image_colour(&m, v3(pts[k].x, pts[k].y, pts[k].z)), pts[k].col,
+                       pts[k].row, 0, pts[k].what);
+        }
+        m.map_type = IMAGE_MAP_CYLINDRICAL;
+        m.once = true;
+        Colour c = pattern_image_colour(&m, v3(1, 1.5, 0));
+        check(c.t == 1.0, "cylindrical once: nothing above y = 1");
+        expect_rgb(pattern_image_colour(&m, v3(1, 0.4, 0.01)), 0, 1, 0, "cylindrical once: inside");
+    }
+
     /* The committed palette PNG: 4x4, index (x + y) % 4, palette red, green,
      * blue, yellow as the scene describes. */
     const char *srcdir = getenv("srcdir");
