@@ -9,4 +9,6 @@ check_PROGRAMS += tests/unit/test_imagemap
 tests_unit_test_imagemap_SOURCES = tests/unit/test_imagemap.c
 tests_unit_test_imagemap_LDADD = $(PT_LIBS)
 TESTS += tests/unit/test_imagemap
-EXTRA_DIST += scenes/image_map_card.png scenes/image_map_alpha.png scenes/image_map_palette.png
+EXTRA_DIST += scenes/image_map_card.png scenes/image_map_alpha.png scenes/image_map_palette.png \
+	scenes/image_map_card.gif scenes/image_map_card.tga scenes/image_map_card.jpg \
+	scenes/image_map_card.tif scenes/image_map_card.exr scenes/image_map_card.hdr

@@ -54,6 +54,14 @@ int image_write_oiio(const char *path, PtFormat fmt, const float *rgba,
                      int width, int height, double working_gamma,
                      const PtOptions *opt, PtError *err);
 
+/* The OpenImageIO module's entry point `entry` (oiio.c): the module is
+ * looked for in $POVTRACE_OIIO_MODULE, next to the program, then in the
+ * installed location.  NULL when not found; `where` (size n) then lists the
+ * places looked in and image_oiio_load_failure() says why a module file
+ * that exists did not load ("" if none did). */
+void *image_oiio_symbol(const char *entry, char *where, size_t n);
+const char *image_oiio_load_failure(void);
+
 /* The format a file name's extension names, PT_FMT_AUTO if none known. */
 PtFormat image_format_from_name(const char *path);
 /* The usual extension of a format, with the dot (".png"). */

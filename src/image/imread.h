@@ -1,5 +1,5 @@
 /* imread.h — image input stage: reading image files for image_map (PNG
- * through libpng, PPM/PGM built in).  The samples are returned as stored
+ * through libpng, PPM/PGM built in, the rest through OpenImageIO).  The samples are returned as stored
  * (still gamma-encoded), with what the file says about its encoding; the
  * caller (src/lang/imagemap.c) decodes them as POV-Ray 3.7 does. */
 #ifndef PT_IMAGE_IMREAD_H
@@ -34,6 +34,16 @@ typedef struct Imread {
 int imread_png(const char *path, Imread *out, char *msg, size_t n);
 /* Read a binary or ASCII PPM/PGM (P2, P3, P5, P6), 8 or 16 bits. */
 int imread_ppm(const char *path, Imread *out, char *msg, size_t n);
+/* Any other format OpenImageIO reads (GIF, TGA, JPEG, TIFF, OpenEXR, HDR),
+ * through the module (read_oiio.c): samples as stored, float files as
+ * they are; gamma IMREAD_GAMMA_NONE (the caller knows the format's
+ * default).  No palette indices. */
+int imread_oiio(const char *path, Imread *out, char *msg, size_t n);
+/* Radiance HDR as POV-Ray 3.7 decodes it (measured: a channel whose RGBE
+ * mantissa is 0 reads as 1/512 of the pixel's scale, not 0): adds half a
+ * mantissa step, 2^(e-137), to each channel of each non-black pixel of an
+ * image OpenImageIO decoded as mantissa * 2^(e-136). */
+void imread_rgbe_centre(Imread *im);
 void imread_free(Imread *im);
 
 #endif /* PT_IMAGE_IMREAD_H */

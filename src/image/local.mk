@@ -3,7 +3,7 @@
 libpovtrace_a_SOURCES += src/image/image.h src/image/encode.c \
 	src/image/png.c src/image/ppm.c src/image/write.c src/image/oiio.c \
 	src/image/oiio_module.h src/image/render_to_file.c \
-	src/image/imread.h src/image/read_png.c src/image/read_ppm.c
+	src/image/imread.h src/image/read_png.c src/image/read_ppm.c src/image/read_oiio.c
 EXTRA_DIST += src/image/oiio_module.cpp
 
 if HAVE_OIIO

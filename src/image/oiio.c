@@ -1,6 +1,7 @@
 /* oiio.c — image output stage: formats other than PNG/PPM, through the
  * OpenImageIO module povtrace_oiio.so, dlopen()ed only here so that PNG
- * runs never load OpenImageIO (0.5 s and ~128 MB per start).
+ * runs never load OpenImageIO (0.5 s and ~128 MB per start).  The loader
+ * also serves the module's reader (read_oiio.c, image_map files).
  *
  * The module is looked for in $POVTRACE_OIIO_MODULE (a file), then next
  * to the running program (/proc/self/exe: the build tree), then in
@@ -56,39 +57,34 @@ static const char *format_label(PtFormat fmt)
 static char module_load_failure[512];
 
 /* Try to open `path` and find the entry point; NULL if either fails. */
-static PtOiioWriteFn module_try(const char *path)
+static void *module_try(const char *path, const char *entry)
 {
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     void *sym;
-    PtOiioWriteFn fn;
     if (!h) {
         if (access(path, F_OK) == 0 && !module_load_failure[0])
             snprintf(module_load_failure, sizeof module_load_failure, " (%s could not be loaded: %s)",
                      path, dlerror());
         return NULL;
     }
-    sym = dlsym(h, PT_OIIO_ENTRY_NAME);
+    sym = dlsym(h, entry);
     if (!sym) {
         dlclose(h);
         return NULL;
     }
-    /* POSIX guarantees object/function pointer conversion for dlsym. */
-    memcpy(&fn, &sym, sizeof fn);
-    return fn; /* never closed: OpenImageIO does not like being unloaded */
+    return sym; /* never closed: OpenImageIO does not like being unloaded */
 }
 
-/* Contract: find and load the module; on failure returns NULL and puts
- * the places looked in into `where` (size n). */
-static PtOiioWriteFn module_load(char *where, size_t n)
+void *image_oiio_symbol(const char *entry, char *where, size_t n)
 {
     char exe[PATH_MAX], path[PATH_MAX + 64];
     const char *env = getenv("POVTRACE_OIIO_MODULE");
-    PtOiioWriteFn fn;
+    void *fn;
     ssize_t len;
 
     where[0] = '\0';
     if (env && *env) {
-        if ((fn = module_try(env)))
+        if ((fn = module_try(env, entry)))
             return fn;
         snprintf(where, n, "%s, ", env);
     }
@@ -100,19 +96,21 @@ static PtOiioWriteFn module_load(char *where, size_t n)
         if (slash) {
             *slash = '\0';
             snprintf(path, sizeof path, "%s/%s", exe, PT_OIIO_MODULE_FILE);
-            if ((fn = module_try(path)))
+            if ((fn = module_try(path, entry)))
                 return fn;
             size_t used = strlen(where);
             snprintf(where + used, n - used, "%s/, ", exe);
         }
     }
     snprintf(path, sizeof path, "%s/%s", PT_PKGLIBDIR, PT_OIIO_MODULE_FILE);
-    if ((fn = module_try(path)))
+    if ((fn = module_try(path, entry)))
         return fn;
     size_t used = strlen(where);
     snprintf(where + used, n - used, "%s/", PT_PKGLIBDIR);
     return NULL;
 }
+
+const char *image_oiio_load_failure(void) { return module_load_failure; }
 
 /* Encode the buffer into samples for the module: linear floats for
  * EXR/HDR, else gamma-encoded 8/16-bit integers.  Returns the pixel array
@@ -203,8 +201,8 @@ int image_write_oiio(const char *path, PtFormat fmt, const float *rgba,
                     format_label(fmt));
         return PT_ERR_UNSUPPORTED;
     }
-    fn = module_load(where, sizeof where);
-    if (!fn) {
+    void *sym = image_oiio_symbol(PT_OIIO_ENTRY_NAME, where, sizeof where);
+    if (!sym) {
         image_error(err, PT_ERR_UNSUPPORTED,
                     "povtrace: error: %s output needs the OpenImageIO module "
                     "%s, which was not found (looked in %s)%s.  Build povtrace "
@@ -213,6 +211,8 @@ int image_write_oiio(const char *path, PtFormat fmt, const float *rgba,
                     format_label(fmt), PT_OIIO_MODULE_FILE, where, module_load_failure);
         return PT_ERR_UNSUPPORTED;
     }
+    /* POSIX guarantees object/function pointer conversion for dlsym. */
+    memcpy(&fn, &sym, sizeof fn);
     memset(&img, 0, sizeof img);
     img.path = path;
     img.format = format_name(fmt);

@@ -96,3 +96,74 @@ pt_oiio_write_v1(const PtOiioImage *img, char *err, std::size_t errlen)
         return 1;
     }
 }
+
+// Contract: reads the first subimage of path as RGBA floats into memory
+// from alloc (see oiio_module.h).  Never throws.
+extern "C" __attribute__((visibility("default"))) int
+pt_oiio_read_v1(const char *path, void *(*alloc)(std::size_t), PtOiioRead *out, char *err,
+                std::size_t errlen)
+{
+    try {
+        std::FILE *f = std::fopen(path, "rb");
+        if (!f) {
+            set_error(err, errlen, "cannot open");
+            return 2;
+        }
+        std::fclose(f);
+        auto in = OIIO::ImageInput::open(path);
+        if (!in) {
+            set_error(err, errlen, std::string("OpenImageIO: ") + OIIO::geterror());
+            return 1;
+        }
+        const OIIO::ImageSpec &spec = in->spec();
+        int w = spec.width, h = spec.height, nc = spec.nchannels;
+        if (w <= 0 || h <= 0 || nc <= 0) {
+            set_error(err, errlen, "empty image");
+            return 1;
+        }
+        std::size_t np = (std::size_t)w * (std::size_t)h;
+        float *tmp = static_cast<float *>(alloc(np * (std::size_t)nc * sizeof(float)));
+        float *rgba = static_cast<float *>(alloc(np * 4 * sizeof(float)));
+        out->rgba = rgba;
+        out->scratch = tmp;
+        if (!tmp || !rgba) {
+            set_error(err, errlen, "out of memory");
+            return 1;
+        }
+        if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, tmp)) { // caller frees both
+            set_error(err, errlen, std::string("OpenImageIO: ") + in->geterror());
+            in->close();
+            return 1;
+        }
+        in->close();
+        // OpenImageIO 2.4's GIF reader says alpha_channel 4 for RGBA: an index
+        // past the channels means the last one.
+        int alpha = spec.alpha_channel >= 0 && spec.alpha_channel < nc ? spec.alpha_channel
+                    : (nc == 2 || nc >= 4)                              ? nc - 1
+                                                                        : -1;
+        for (std::size_t i = 0; i < np; i++) {
+            const float *s = tmp + i * (std::size_t)nc;
+            float *d = rgba + 4 * i;
+            if (nc < 3) {
+                d[0] = d[1] = d[2] = s[0];
+            } else {
+                d[0] = s[0];
+                d[1] = s[1];
+                d[2] = s[2];
+            }
+            d[3] = alpha >= 0 ? s[alpha] : 1.0f;
+        }
+        out->width = w;
+        out->height = h;
+        out->has_alpha = alpha >= 0;
+        out->rgba = rgba;
+        out->scratch = tmp; // the caller's memory as well: it frees both
+        return 0;
+    } catch (const std::exception &e) {
+        set_error(err, errlen, std::string("OpenImageIO: ") + e.what());
+        return 1;
+    } catch (...) {
+        set_error(err, errlen, "OpenImageIO: unknown failure");
+        return 1;
+    }
+}

@@ -41,6 +41,26 @@ typedef struct PtOiioImage {
  * "povtrace: error:" prefix) into err[0..errlen). */
 typedef int (*PtOiioWriteFn)(const PtOiioImage *img, char *err, size_t errlen);
 
+/* Reading (image_map files, read_oiio.c): the file's pixels as RGBA
+ * floats, as stored (8/16-bit samples scaled to [0, 1], not decoded; float
+ * files as they are), row 0 the top row, alpha 1 where the file has none. */
+#define PT_OIIO_READ_ENTRY_NAME "pt_oiio_read_v1"
+
+typedef struct PtOiioRead {
+    int width, height;
+    int has_alpha;
+    float *rgba;             /* width*height*4, from the caller's alloc */
+    float *scratch;          /* a second block from alloc (or NULL) */
+} PtOiioRead;
+
+/* The caller frees rgba and scratch (each may be NULL) after any return. */
+
+/* Returns 0 on success; 2 if the file cannot be opened (err "cannot open"),
+ * 1 for any other failure with a message in err.  alloc(n) must return n
+ * bytes or NULL. */
+typedef int (*PtOiioReadFn)(const char *path, void *(*alloc)(size_t), PtOiioRead *out, char *err,
+                            size_t errlen);
+
 #ifdef __cplusplus
 }
 #endif

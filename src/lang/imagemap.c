@@ -124,10 +124,22 @@ static ImageMap *load(Parser *P, const Token *at, const char *name, const char *
     Imread im;
     char msg[160];
     MapSpec sp = *s;
-    sp.file_default = type == TOK_PPM || type == TOK_PGM ? 1.0 : -1.0;
+    /* A file that says nothing of its encoding: POV-Ray 3.7 decodes PNG,
+     * GIF, TGA and JPEG as sRGB, PPM/PGM, TIFF, EXR and HDR as linear
+     * (measured: an 8-level grey ramp in each format). */
+    bool linear = type == TOK_PPM || type == TOK_PGM || type == TOK_TIFF || type == TOK_EXR ||
+                  type == TOK_HDR;
+    sp.file_default = linear ? 1.0 : -1.0;
     s = &sp;
-    int rc = type == TOK_PPM || type == TOK_PGM ? imread_ppm(path, &im, msg, sizeof msg)
-                                                : imread_png(path, &im, msg, sizeof msg);
+    int rc;
+    if (type == TOK_PPM || type == TOK_PGM)
+        rc = imread_ppm(path, &im, msg, sizeof msg);
+    else if (type == TOK_PNG || type == TOK_SYS)
+        rc = imread_png(path, &im, msg, sizeof msg);
+    else
+        rc = imread_oiio(path, &im, msg, sizeof msg);
+    if (rc == 0 && type == TOK_HDR)
+        imread_rgbe_centre(&im);
     if (rc) {
         if (!strcmp(msg, "cannot open"))
             lang_error_at(P, at, PT_ERR_PARSE, "cannot open image '%s'", name);
@@ -152,12 +164,13 @@ void imagemap_parse(Parser *P, Pigment *p)
     int type = TOK_PNG; /* without a type: the output type, PNG here */
     switch (P->tok.kind) {
     case TOK_PNG: case TOK_PPM: case TOK_PGM: case TOK_SYS:
+    case TOK_GIF: case TOK_TGA: case TOK_JPEG: case TOK_TIFF: case TOK_EXR: case TOK_HDR:
         type = P->tok.kind;
         lang_advance(P);
         break;
-    case TOK_GIF: case TOK_TGA: case TOK_JPEG: case TOK_TIFF: case TOK_EXR: case TOK_HDR:
     case TOK_IFF:
-        lang_error(P, "'%s' image files are not supported yet (png, ppm and pgm are)",
+        lang_error(P, "'%s' image files are not supported yet (png, ppm, pgm, gif, tga, jpeg, "
+                      "tiff, exr and hdr are)",
                    lang_kind_name(P->tok.kind));
     default: break;
     }
