@@ -2,8 +2,11 @@
 # patch.sh — bench stage: bicubic_patch and mesh figures (make bench-patch).
 #  1. Patch speed against accuracy: scenes/patch_ext/exact.pov rendered with
 #     u_steps = v_steps = 0..8 and with `accuracy exact`; each render's time
-#     and its RMS against the exact render (the converged image), charted
-#     with gnuplot when present (bench/out/patch.{txt,png}).
+#     and its RMS against the exact render (the converged image), and the
+#     same at u_steps = v_steps = 8 with POV-Ray's adaptive subdivision at
+#     flatness 0.3 .. 0.001 (pieces cut only where the net is not flat),
+#     charted with gnuplot (bench/out/patch.{txt,png},
+#     bench/out/patch_flatness.txt).
 #  2. A mesh2 of about 1M triangles (a wavy 708x708 grid, written here):
 #     parse + render time and peak RSS, and the bytes per triangle of the
 #     mesh structures (vertices + normals + 28-byte triangles + BVH nodes).
@@ -34,6 +37,17 @@ texact=$(echo "$t1 - $t0" | bc)
     done
     echo "# exact: $texact seconds"
 } | tee "$out/patch.txt"
+{
+    echo "# flatness  seconds  rms_vs_exact  (u_steps = v_steps = 8)"
+    for f in 0.3 0.1 0.03 0.01 0.003 0.001; do
+        sed "s/accuracy exact/flatness $f u_steps 8 v_steps 8/" "$top/scenes/patch_ext/exact.pov" >"$work/f.pov"
+        t0=$(now)
+        "$pt" $sw "+I$work/f.pov" "+O$work/f$f.png" >/dev/null 2>&1 || exit 1
+        t1=$(now)
+        rms=$(idiff "$work/exact.png" "$work/f$f.png" 2>/dev/null | sed -n 's/.*RMS error = //p')
+        echo "$f $(echo "$t1 - $t0" | bc) ${rms:-0}"
+    done
+} | tee "$out/patch_flatness.txt"
 . "$top/bench/need.sh"
 if bench_need gnuplot gnuplot-nox; then
     gnuplot <<GP
@@ -42,8 +56,9 @@ set output "$out/patch.png"
 set xlabel "render seconds (320x240, two patches)"
 set ylabel "image RMS vs exact mode"
 set logscale y
-set title "bicubic_patch: tessellation steps 0..8 vs exact ($texact s)"
-plot "$out/patch.txt" using 2:(\$3 > 0 ? \$3 : 1e-6):1 with labels point pt 7 offset 1,0.5 notitle
+set title "bicubic_patch: steps 0..8, flatness (f) at steps 8, vs exact ($texact s)"
+plot "$out/patch.txt" using 2:(\$3 > 0 ? \$3 : 1e-6):1 with labels point pt 7 offset 1,0.5 title "u_steps = v_steps", \
+     "$out/patch_flatness.txt" using 2:(\$3 > 0 ? \$3 : 1e-6):(sprintf("f%s", stringcolumn(1))) with labels point pt 5 offset 1,-0.5 title "flatness, steps 8"
 GP
 fi
 # 2. the 1M-triangle mesh2
