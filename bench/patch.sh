@@ -25,27 +25,27 @@ t0=$(now)
 "$pt" $sw "+I$top/scenes/patch_ext/exact.pov" "+O$work/exact.png" >/dev/null 2>&1 || exit 1
 t1=$(now)
 texact=$(echo "$t1 - $t0" | bc)
+# point LABEL ITEMS: exact.pov with `accuracy exact` replaced by ITEMS,
+# rendered; prints "LABEL seconds rms_vs_exact".
+point() {
+    sed "s/accuracy exact/$2/" "$top/scenes/patch_ext/exact.pov" >"$work/p.pov"
+    t0=$(now)
+    "$pt" $sw "+I$work/p.pov" "+O$work/p.png" >/dev/null 2>&1 || exit 1
+    t1=$(now)
+    rms=$(idiff "$work/exact.png" "$work/p.png" 2>/dev/null | sed -n 's/.*RMS error = //p')
+    echo "$1 $(echo "$t1 - $t0" | bc) ${rms:-0}"
+}
 {
     echo "# steps  seconds  rms_vs_exact"
     for s in 0 1 2 3 4 5 6 7 8; do
-        sed "s/accuracy exact/u_steps $s v_steps $s/" "$top/scenes/patch_ext/exact.pov" >"$work/s.pov"
-        t0=$(now)
-        "$pt" $sw "+I$work/s.pov" "+O$work/s$s.png" >/dev/null 2>&1 || exit 1
-        t1=$(now)
-        rms=$(idiff "$work/exact.png" "$work/s$s.png" 2>/dev/null | sed -n 's/.*RMS error = //p')
-        echo "$s $(echo "$t1 - $t0" | bc) ${rms:-0}"
+        point "$s" "u_steps $s v_steps $s"
     done
     echo "# exact: $texact seconds"
 } | tee "$out/patch.txt"
 {
     echo "# flatness  seconds  rms_vs_exact  (u_steps = v_steps = 8)"
     for f in 0.3 0.1 0.03 0.01 0.003 0.001; do
-        sed "s/accuracy exact/flatness $f u_steps 8 v_steps 8/" "$top/scenes/patch_ext/exact.pov" >"$work/f.pov"
-        t0=$(now)
-        "$pt" $sw "+I$work/f.pov" "+O$work/f$f.png" >/dev/null 2>&1 || exit 1
-        t1=$(now)
-        rms=$(idiff "$work/exact.png" "$work/f$f.png" 2>/dev/null | sed -n 's/.*RMS error = //p')
-        echo "$f $(echo "$t1 - $t0" | bc) ${rms:-0}"
+        point "$f" "flatness $f u_steps 8 v_steps 8"
     done
 } | tee "$out/patch_flatness.txt"
 . "$top/bench/need.sh"

@@ -34,6 +34,21 @@ OIIO::TypeDesc sample_type(PtOiioSample s)
     }
 }
 
+// Runs body (returning 0 or a failure code), turning any exception into
+// failure 1 with a message in err: the entry points never throw.
+template <class Body> int guarded(char *err, std::size_t errlen, Body body)
+{
+    try {
+        return body();
+    } catch (const std::exception &e) {
+        set_error(err, errlen, std::string("OpenImageIO: ") + e.what());
+        return 1;
+    } catch (...) {
+        set_error(err, errlen, "OpenImageIO: unknown failure");
+        return 1;
+    }
+}
+
 } // namespace
 
 // Contract: writes img to img->path in img->format.  Returns 0, or 1 with
@@ -41,7 +56,7 @@ OIIO::TypeDesc sample_type(PtOiioSample s)
 extern "C" __attribute__((visibility("default"))) int
 pt_oiio_write_v1(const PtOiioImage *img, char *err, std::size_t errlen)
 {
-    try {
+    return guarded(err, errlen, [&]() -> int {
         auto out = OIIO::ImageOutput::create(img->format);
         if (!out) {
             set_error(err, errlen,
@@ -88,13 +103,7 @@ pt_oiio_write_v1(const PtOiioImage *img, char *err, std::size_t errlen)
             return 1;
         }
         return 0;
-    } catch (const std::exception &e) {
-        set_error(err, errlen, std::string("OpenImageIO: ") + e.what());
-        return 1;
-    } catch (...) {
-        set_error(err, errlen, "OpenImageIO: unknown failure");
-        return 1;
-    }
+    });
 }
 
 // Contract: reads the first subimage of path as RGBA floats into memory
@@ -103,7 +112,7 @@ extern "C" __attribute__((visibility("default"))) int
 pt_oiio_read_v1(const char *path, void *(*alloc)(std::size_t), PtOiioRead *out, char *err,
                 std::size_t errlen)
 {
-    try {
+    return guarded(err, errlen, [&]() -> int {
         std::FILE *f = std::fopen(path, "rb");
         if (!f) {
             set_error(err, errlen, "cannot open");
@@ -159,11 +168,5 @@ pt_oiio_read_v1(const char *path, void *(*alloc)(std::size_t), PtOiioRead *out, 
         out->rgba = rgba;
         out->scratch = tmp; // the caller's memory as well: it frees both
         return 0;
-    } catch (const std::exception &e) {
-        set_error(err, errlen, std::string("OpenImageIO: ") + e.what());
-        return 1;
-    } catch (...) {
-        set_error(err, errlen, "OpenImageIO: unknown failure");
-        return 1;
-    }
+    });
 }
