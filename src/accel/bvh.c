@@ -53,18 +53,9 @@ typedef struct Nearest {
     BvhCounts *counts;
 } Nearest;
 
-void bvh_count(BvhCounts *c, const Object *o, int hits)
+void bvh_count_slow(BvhCounts *c, const Object *o, int hits)
 {
-    c->tests++;
-    /* The kind of the previous call first: consecutive calls mostly test
-     * objects of one kind (a leaf's, a CSG's children). */
-    int k = c->last_kind;
-    if (k < c->n_kinds && c->cls[k] == o->cls) {
-        c->kind_tests[k]++;
-        c->kind_hits[k] += hits > 0;
-        return;
-    }
-    k = 0;
+    int k = 0;
     while (k < c->n_kinds && c->cls[k] != o->cls)
         k++;
     if (k == c->n_kinds) {
@@ -75,7 +66,9 @@ void bvh_count(BvhCounts *c, const Object *o, int hits)
             k = BVH_KINDS - 1;
         }
     }
-    c->last_kind = k;
+    if (c->cls[k] == o->cls)
+        c->slot[bvh_class_hash(o->cls)] = (unsigned char)(k + 1);
+    c->tests++;
     c->kind_tests[k]++;
     c->kind_hits[k] += hits > 0;
 }

@@ -68,18 +68,47 @@ void bvh_free(Bvh *b);
 /* Most object kinds counted separately (more share the last slot). */
 #define BVH_KINDS 24
 
+/* Entries of BvhCounts.slot: a class's counter slot is found by hashing
+ * its address to this many entries (a power of two). */
+#define BVH_CLASS_HASH 64
+
 /* Query counters, one set per thread: object intersection calls in all
- * and by class (with how many found a hit), and node box tests. */
+ * and by class (with how many found a hit), and node box tests.  All zero
+ * is the empty state. */
 typedef struct BvhCounts {
     unsigned long long tests, box_tests;
     const ObjectClass *cls[BVH_KINDS];
     unsigned long long kind_tests[BVH_KINDS], kind_hits[BVH_KINDS];
     int n_kinds;
-    int last_kind; /* the slot of the previous call (a guess, checked) */
+    /* 1 + the slot in cls[] of the class hashing here (bvh_class_hash);
+     * 0: none yet.  A guess, checked against cls[] (two classes may hash
+     * alike: the later one then takes the slow path). */
+    unsigned char slot[BVH_CLASS_HASH];
 } BvhCounts;
 
-/* Count one intersection call of o that found `hits` hits. */
-void bvh_count(BvhCounts *c, const Object *o, int hits);
+/* Fibonacci hashing of a class's address to [0, BVH_CLASS_HASH). */
+static inline unsigned bvh_class_hash(const ObjectClass *cls)
+{
+    return (unsigned)(((uint64_t)(uintptr_t)cls * 0x9e3779b97f4a7c15u) >> 58);
+}
+
+/* The slow path of bvh_count: finds or adds the class's slot. */
+void bvh_count_slow(BvhCounts *c, const Object *o, int hits);
+
+/* Count one intersection call of o that found `hits` hits.  Inline: it is
+ * called once per object test (6 % of a small scene's instructions when it
+ * was a call with a linear search). */
+static inline void bvh_count(BvhCounts *c, const Object *o, int hits)
+{
+    unsigned s = c->slot[bvh_class_hash(o->cls)];
+    if (s && c->cls[s - 1] == o->cls) {
+        c->tests++;
+        c->kind_tests[s - 1]++;
+        c->kind_hits[s - 1] += hits > 0;
+        return;
+    }
+    bvh_count_slow(c, o, hits);
+}
 
 /* Nearest hit with t in (tmin, tmax) among objects with none of skip_flags;
  * ties in t go to the object earliest in the scene, as the plain list

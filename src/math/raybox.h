@@ -39,11 +39,11 @@ typedef struct RayBox {
 static inline RayBox raybox_pre(Vec3 o, Vec3 d)
 {
     RayBox p = {{o.x, o.y, o.z}, {1.0 / d.x, 1.0 / d.y, 1.0 / d.z}, {0, 1, 2}, {3, 4, 5}};
-    for (int a = 0; a < 3; a++)
-        if (signbit(p.inv[a])) {
-            p.near[a] = 3 + a;
-            p.far[a] = a;
-        }
+    for (int a = 0; a < 3; a++) {
+        int neg = signbit(p.inv[a]) != 0; /* no branch: signs vary ray to ray */
+        p.near[a] = a + 3 * neg;
+        p.far[a] = a + 3 - 3 * neg;
+    }
     return p;
 }
 

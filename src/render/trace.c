@@ -203,7 +203,7 @@ static Rgb reflection_amount(const Finish *fn, Rgb prgb, double cosv, double eta
  * tparent (see RENDER_TMIN_REL). */
 double render_ray_tmin(Vec3 p, double tparent)
 {
-    double s = fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))) + fabs(tparent);
+    double s = pt_fmax(fabs(p.x), pt_fmax(fabs(p.y), fabs(p.z))) + fabs(tparent);
     return RENDER_TMIN_REL * s;
 }
 

@@ -24,41 +24,29 @@ const Interior interior_default = {.ior = 1.0};
 
 const Texture texture_default = {.pigment = &pigment_default, .finish = &finish_default};
 
-void hitlist_init(HitList *l, Hit *buf, int cap)
+bool hitlist_grow_push(HitList *l, Hit h)
 {
-    l->hits = buf;
-    l->n = 0;
-    l->cap = cap;
-    l->heap = false;
-    l->skip = 0;
-}
-
-bool hitlist_push(HitList *l, Hit h)
-{
-    if (l->n == l->cap) {
-        int ncap = l->cap ? l->cap * 2 : 16;
-        Hit *nh;
-        if (l->heap) {
-            nh = pt_realloc(l->hits, (size_t)ncap * sizeof *nh);
-        } else {
-            nh = pt_malloc((size_t)ncap * sizeof *nh);
-            if (nh && l->n)
-                memcpy(nh, l->hits, (size_t)l->n * sizeof *nh);
-        }
-        if (!nh)
-            return false;
-        l->hits = nh;
-        l->cap = ncap;
-        l->heap = true;
+    int ncap = l->cap ? l->cap * 2 : 16;
+    Hit *nh;
+    if (l->heap) {
+        nh = pt_realloc(l->hits, (size_t)ncap * sizeof *nh);
+    } else {
+        nh = pt_malloc((size_t)ncap * sizeof *nh);
+        if (nh && l->n)
+            memcpy(nh, l->hits, (size_t)l->n * sizeof *nh);
     }
+    if (!nh)
+        return false;
+    l->hits = nh;
+    l->cap = ncap;
+    l->heap = true;
     l->hits[l->n++] = h;
     return true;
 }
 
-void hitlist_free(HitList *l)
+void hitlist_free_heap(HitList *l)
 {
-    if (l->heap)
-        pt_free(l->hits);
+    pt_free(l->hits);
     l->hits = NULL;
     l->n = l->cap = 0;
     l->heap = false;

@@ -51,10 +51,37 @@ typedef struct HitList {
     unsigned skip;
 } HitList;
 
-void hitlist_init(HitList *l, Hit *buf, int cap);
+/* Inline, as push and free: every ray and every object test uses them
+ * (2.5 % of a small scene's instructions were their calls). */
+static inline void hitlist_init(HitList *l, Hit *buf, int cap)
+{
+    l->hits = buf;
+    l->n = 0;
+    l->cap = cap;
+    l->heap = false;
+    l->skip = 0;
+}
+/* The slow paths of push and free (scene.c): a full list grows (onto the
+ * heap), a heap list is freed. */
+bool hitlist_grow_push(HitList *l, Hit h);
+void hitlist_free_heap(HitList *l);
 /* Append; false only if memory ran out (the hit is dropped). */
-bool hitlist_push(HitList *l, Hit h);
-void hitlist_free(HitList *l);
+static inline bool hitlist_push(HitList *l, Hit h)
+{
+    if (l->n == l->cap)
+        return hitlist_grow_push(l, h);
+    l->hits[l->n++] = h;
+    return true;
+}
+static inline void hitlist_free(HitList *l)
+{
+    if (l->heap) {
+        hitlist_free_heap(l);
+        return;
+    }
+    l->hits = NULL;
+    l->n = l->cap = 0;
+}
 
 /* ---- bounding boxes ---------------------------------------------------- */
 

@@ -151,6 +151,9 @@ int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, Hi
 {
     if (!m->bvh.n_nodes)
         return 0;
+    TriRay tq;
+    if (!triangle_ray_pre(r, &tq))
+        return 0;
     RayBox rb = raybox_pre(r->o, r->d);
     uint32_t stack[MESH_STACK];
     int sp = 0, n = 0;
@@ -168,7 +171,7 @@ int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, Hi
             const MeshTri *tr = &m->tri[i];
             Vec3 p[3] = {m->v[tr->v[0]], m->v[tr->v[1]], m->v[tr->v[2]]};
             double t, w[3];
-            if (!triangle_ray(p, r, tmin, tmax, &t, w))
+            if (!triangle_ray_hit(p, &tq, tmin, tmax, &t, w))
                 continue;
             Hit h = {t, &m->base, (int)i, w[1], w[2]};
             if (hitlist_push(out, h))

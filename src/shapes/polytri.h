@@ -54,4 +54,18 @@ Object *smooth_triangle_new(Arena *a, Vec3 p0, Vec3 n0, Vec3 p1, Vec3 n1, Vec3 p
 bool triangle_ray(const Vec3 p[3], const Ray *r, double tmin, double tmax, double *t,
                   double b[3]);
 
+/* triangle_ray in two steps, for many triangles met by one ray (a mesh):
+ * the ray's part (its dominant axis and shear: three divisions) once,
+ * then each triangle.  triangle_ray_pre is false for a zero direction
+ * (no triangle is met); the two steps give triangle_ray's results bit for
+ * bit. */
+typedef struct TriRay {
+    Vec3 o;
+    int kx, ky, kz;
+    double sx, sy, sz;
+} TriRay;
+bool triangle_ray_pre(const Ray *r, TriRay *q);
+bool triangle_ray_hit(const Vec3 p[3], const TriRay *q, double tmin, double tmax, double *t,
+                      double b[3]);
+
 #endif /* PT_SHAPES_POLYTRI_H */

@@ -31,8 +31,7 @@ static double det2(double a, double b, double c, double d)
     return f + e;
 }
 
-bool triangle_ray(const Vec3 p[3], const Ray *r, double tmin, double tmax, double *tout,
-                  double b[3])
+bool triangle_ray_pre(const Ray *r, TriRay *q)
 {
     double d[3] = {r->d.x, r->d.y, r->d.z};
     int kz = 0;
@@ -48,18 +47,35 @@ bool triangle_ray(const Vec3 p[3], const Ray *r, double tmin, double tmax, doubl
         kx = ky;
         ky = k;
     }
-    double sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = 1.0 / d[kz];
+    q->o = r->o;
+    q->kx = kx;
+    q->ky = ky;
+    q->kz = kz;
+    q->sx = d[kx] / d[kz];
+    q->sy = d[ky] / d[kz];
+    q->sz = 1.0 / d[kz];
+    return true;
+}
+
+bool triangle_ray_hit(const Vec3 p[3], const TriRay *q, double tmin, double tmax, double *tout,
+                      double b[3])
+{
+    int kx = q->kx, ky = q->ky, kz = q->kz;
     double X[3], Y[3], Z[3];
     for (int i = 0; i < 3; i++) {
-        Vec3 q = v3_sub(p[i], r->o);
-        double qv[3] = {q.x, q.y, q.z};
-        X[i] = qv[kx] - sx * qv[kz];
-        Y[i] = qv[ky] - sy * qv[kz];
-        Z[i] = sz * qv[kz];
+        Vec3 d = v3_sub(p[i], q->o);
+        double qv[3] = {d.x, d.y, d.z};
+        X[i] = qv[kx] - q->sx * qv[kz];
+        Y[i] = qv[ky] - q->sy * qv[kz];
+        Z[i] = q->sz * qv[kz];
     }
-    /* U weights p0 (edge p1 p2), V weights p1 (edge p2 p0), W weights p2. */
+    /* U weights p0 (edge p1 p2), V weights p1 (edge p2 p0), W weights p2.
+     * A hit needs all three of one sign (or zero): U and V of strictly
+     * opposite signs settle a miss before W is computed. */
     double U = det2(X[2], Y[1], Y[2], X[1]);
     double V = det2(X[0], Y[2], Y[0], X[2]);
+    if ((U < 0.0 && V > 0.0) || (U > 0.0 && V < 0.0))
+        return false;
     double W = det2(X[1], Y[0], Y[1], X[0]);
     if ((U < 0.0 || V < 0.0 || W < 0.0) && (U > 0.0 || V > 0.0 || W > 0.0))
         return false;
@@ -75,6 +91,13 @@ bool triangle_ray(const Vec3 p[3], const Ray *r, double tmin, double tmax, doubl
     b[1] = V / det;
     b[2] = W / det;
     return true;
+}
+
+bool triangle_ray(const Vec3 p[3], const Ray *r, double tmin, double tmax, double *tout,
+                  double b[3])
+{
+    TriRay q;
+    return triangle_ray_pre(r, &q) && triangle_ray_hit(p, &q, tmin, tmax, tout, b);
 }
 
 static int triangle_intersect(const Object *o, const Ray *r, double tmin, double tmax,
