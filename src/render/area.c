@@ -43,6 +43,7 @@ typedef struct AreaLight {
     RenderCounters *cnt;
     const Light *l;
     Vec3 p, axis1, axis2;
+    uint64_t hp; /* area_point_hash(p), when the light jitters */
     double tmin;
     Rgb lc;
 } AreaLight;
@@ -72,15 +73,25 @@ static uint64_t area_bits(double d)
     return u;
 }
 
-/* Jitter offsets in [-1/2, 1/2) grid steps for sample (u, v) seen from p. */
-static void area_jitter(Vec3 p, int u, int v, double *ju, double *jv)
+/* The part of the jitter hash that depends on the point p only (taken
+ * once per point lit, not once per sample). */
+static uint64_t area_point_hash(Vec3 p)
 {
     uint64_t h = area_mix(area_bits(p.x));
     h = area_mix(h ^ area_bits(p.y));
-    h = area_mix(h ^ area_bits(p.z));
-    h = area_mix(h ^ ((uint64_t)(unsigned)u << 32 | (unsigned)v));
-    *ju = (double)(h >> 40) / (double)(1ull << 24) - 0.5;
-    *jv = (double)(h & 0xffffffu) / (double)(1ull << 24) - 0.5;
+    return area_mix(h ^ area_bits(p.z));
+}
+
+/* Jitter offsets in [-1/2, 1/2) grid steps for sample (u, v) seen from
+ * the point of hash hp (area_point_hash).  The 24-bit halves go through
+ * int64_t (exact, and cheaper to convert than uint64_t) and are scaled by
+ * 2^-24 (exact, as the division was). */
+static void area_jitter(uint64_t hp, int u, int v, double *ju, double *jv)
+{
+    uint64_t h = area_mix(hp ^ ((uint64_t)(unsigned)u << 32 | (unsigned)v));
+    const double step = 1.0 / (double)(1ull << 24);
+    *ju = (double)(int64_t)(h >> 40) * step - 0.5;
+    *jv = (double)(int64_t)(h & 0xffffffu) * step - 0.5;
 }
 
 Vec3 render_area_sample_pos(const Light *l, Vec3 axis1, Vec3 axis2, double u, double v)
@@ -100,7 +111,7 @@ static Rgb area_light_sample(void *data, int u, int v)
     double fu = u, fv = v;
     if (a->l->area_jitter) {
         double ju, jv;
-        area_jitter(a->p, u, v, &ju, &jv);
+        area_jitter(a->hp, u, v, &ju, &jv);
         fu += ju;
         fv += jv;
     }
@@ -181,5 +192,7 @@ Rgb render_area_shadow(const RenderCtx *ctx, RenderCounters *cnt, const Light *l
 {
     AreaLight a = {.ctx = ctx, .cnt = cnt, .l = l, .p = p, .axis1 = l->area_axis1,
                    .axis2 = l->area_axis2, .tmin = tmin, .lc = lc};
+    if (l->area_jitter)
+        a.hp = area_point_hash(p);
     return render_area_combine(l->area_n1, l->area_n2, l->area_adaptive, area_light_sample, &a);
 }

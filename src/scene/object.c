@@ -4,23 +4,6 @@
  * textures so a texture stays fixed to its object). */
 #include "scene/scene.h"
 
-int object_intersect(const Object *o, const Ray *r, double tmin, double tmax, HitList *out)
-{
-    if (!o->trans)
-        return o->cls->intersect(o, r, tmin, tmax, out);
-    /* The direction is not renormalised, so t means the same in both spaces. */
-    Ray lr = {matrix_point(&o->trans->inv, r->o), matrix_dir(&o->trans->inv, r->d)};
-    return o->cls->intersect(o, &lr, tmin, tmax, out);
-}
-
-bool object_inside(const Object *o, Vec3 p)
-{
-    if (o->trans)
-        p = matrix_point(&o->trans->inv, p);
-    bool in = o->cls->inside(o, p);
-    return (o->flags & OBJ_INVERSE) ? !in : in;
-}
-
 Vec3 object_normal(const Hit *h, Vec3 p)
 {
     const Object *o = h->obj;

@@ -387,11 +387,25 @@ Object *csg_new(Arena *a, CsgKind kind, Object *const *children, int n);
  * NULL if out of memory or the kind has no ObjectClass.size. */
 Object *object_copy(Arena *a, const Object *o);
 
-/* Generic layer (src/scene/object.c): applies obj->trans around the class
- * methods.  Ray r is in world space. */
-int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
-                     HitList *out);
-bool object_inside(const Object *o, Vec3 world_p);
+/* Generic layer (src/scene/object.c; intersect and inside inline here,
+ * as they are called for every object test): applies obj->trans around
+ * the class methods.  Ray r is in world space. */
+static inline int object_intersect(const Object *o, const Ray *r, double tmin, double tmax,
+                                   HitList *out)
+{
+    if (!o->trans)
+        return o->cls->intersect(o, r, tmin, tmax, out);
+    /* The direction is not renormalised, so t means the same in both spaces. */
+    Ray lr = {matrix_point(&o->trans->inv, r->o), matrix_dir(&o->trans->inv, r->d)};
+    return o->cls->intersect(o, &lr, tmin, tmax, out);
+}
+static inline bool object_inside(const Object *o, Vec3 world_p)
+{
+    if (o->trans)
+        world_p = matrix_point(&o->trans->inv, world_p);
+    bool in = o->cls->inside(o, world_p);
+    return (o->flags & OBJ_INVERSE) ? !in : in;
+}
 /* World-space unit normal at the hit (not flipped toward the viewer). */
 Vec3 object_normal(const Hit *h, Vec3 world_p);
 /* Finish an object for rendering (call once after parsing, before any

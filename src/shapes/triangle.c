@@ -31,6 +31,23 @@ static double det2(double a, double b, double c, double d)
     return f + e;
 }
 
+/* Relative error bound of a*b - c*d computed plainly: each product and
+ * the difference round once (3 units of 2^-53 of |a b| + |c d| at most);
+ * twice that, for margin. */
+#define TRI_DET_ERR 6.7e-16
+/* Absolute part of that bound: products that underflow round by up to
+ * 2^-1075 each, far below this. */
+#define TRI_DET_TINY 1e-300
+
+/* The sign of a*b - c*d where the plain computation is far enough from
+ * zero to be sure of it: 1 or -1; 0 when it is not sure. */
+static inline int sign_certain(double a, double b, double c, double d)
+{
+    double ab = a * b, cd = c * d;
+    double v = ab - cd, e = TRI_DET_ERR * (fabs(ab) + fabs(cd)) + TRI_DET_TINY;
+    return v > e ? 1 : v < -e ? -1 : 0;
+}
+
 bool triangle_ray_pre(const Ray *r, TriRay *q)
 {
     double d[3] = {r->d.x, r->d.y, r->d.z};
@@ -70,12 +87,21 @@ bool triangle_ray_hit(const Vec3 p[3], const TriRay *q, double tmin, double tmax
         Z[i] = q->sz * qv[kz];
     }
     /* U weights p0 (edge p1 p2), V weights p1 (edge p2 p0), W weights p2.
-     * A hit needs all three of one sign (or zero): U and V of strictly
-     * opposite signs settle a miss before W is computed. */
+     * A hit needs all three of one sign (or zero).  Most triangles a ray
+     * is tested against are missed by far: the plain determinants, whose
+     * sign is certain beyond their error bound, settle those without the
+     * fma-based ones (det2's sign is the exact sign, so the decision is
+     * the same). */
+    int sg = sign_certain(X[2], Y[1], Y[2], X[1]);
+    int sv = sign_certain(X[0], Y[2], Y[0], X[2]);
+    if (sg * sv < 0)
+        return false;
+    sg += sv;
+    sv = sign_certain(X[1], Y[0], Y[1], X[0]);
+    if (sg * sv < 0)
+        return false;
     double U = det2(X[2], Y[1], Y[2], X[1]);
     double V = det2(X[0], Y[2], Y[0], X[2]);
-    if ((U < 0.0 && V > 0.0) || (U > 0.0 && V < 0.0))
-        return false;
     double W = det2(X[1], Y[0], Y[1], X[0]);
     if ((U < 0.0 || V < 0.0 || W < 0.0) && (U > 0.0 || V > 0.0 || W > 0.0))
         return false;
