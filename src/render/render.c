@@ -386,8 +386,10 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         return fail(err, PT_ERR_OPTION, "render window lies outside the image");
 
     double t0 = now_seconds();
-    for (int i = 0; i < s->n_objects; i++)
+    for (int i = 0; i < s->n_objects; i++) {
         object_prepare(s->objects[i]);
+        render_mark_opaque(s->objects[i]);
+    }
     RenderCtx ctx = {.scene = s, .opt = opt, .width = w, .height = h};
     camera_media(&ctx);
     /* Pixels outside the render window are zero.  A full window writes

@@ -142,6 +142,13 @@ int render_hit_surface(const Hit *h, Vec3 p, SurfaceTex *out);
 Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
                           Vec3 ldir, double ldist, double tmin);
 
+/* Set or clear OBJ_OPAQUE on o and, for CSG, on its children (once per
+ * render, after object_prepare): set where every pigment the object can
+ * show has zero filter and transmit everywhere (solid colours, checkers
+ * and maps of such), so a shadow feeler crossing it needs no pigment
+ * lookup.  Image maps and per-triangle textures count as not opaque. */
+void render_mark_opaque(Object *o);
+
 /* Light lc after the shadow feeler from p along unit dir over distance
  * dist (INFINITY: unbounded) through the objects in the way. */
 Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,

@@ -35,7 +35,9 @@ static double jitter_hash(uint64_t a, uint64_t b, uint64_t c)
 static double aa_channel(double v, double inv_gamma)
 {
     v = v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v;
-    return inv_gamma == 1.0 ? v : pow(v, inv_gamma);
+    /* 0 and 1 are their own powers (inv_gamma > 0): black and clipped
+     * white, common in flat regions, need no pow call. */
+    return inv_gamma == 1.0 || v == 0.0 || v == 1.0 ? v : pow(v, inv_gamma);
 }
 
 /* Difference of two samples as POV-Ray's threshold test sees it. */

@@ -117,6 +117,58 @@ static double spot_factor(const Light *l, Vec3 ldir)
     return k;
 }
 
+/* Deepest nesting of pigments (checker in pigment_map in ...) looked into
+ * by pigment_opaque; deeper ones count as not opaque (only slower). */
+#define SHADE_OPAQUE_DEPTH 16
+
+/* Is every colour pigment pg can give free of filter and transmit?  Maps
+ * blend their entries linearly, so entries of zero filter and transmit
+ * give zero everywhere.  Image maps may hold either: not opaque. */
+static bool pigment_opaque(const Pigment *pg, int depth)
+{
+    if (!pg)
+        return true; /* pigment_default: black */
+    if (depth > SHADE_OPAQUE_DEPTH)
+        return false;
+    switch (pg->kind) {
+    case PIG_SOLID:
+        return pg->colour.f == 0.0 && pg->colour.t == 0.0;
+    case PIG_INLINE_RGB:
+        return true; /* compact textures have neither */
+    case PIG_CHECKER:
+        return pigment_opaque(pg->sub[0], depth + 1) && pigment_opaque(pg->sub[1], depth + 1);
+    case PIG_PATTERN: {
+        const BlendMap *m = pg->map ? pg->map : pattern_default_map(pg->pattern);
+        for (int i = 0; i < m->n; i++) {
+            const MapEntry *e = &m->e[i];
+            if (e->pigment ? !pigment_opaque(e->pigment, depth + 1)
+                           : e->colour.f != 0.0 || e->colour.t != 0.0)
+                return false;
+        }
+        return true;
+    }
+    case PIG_IMAGE:
+        return false;
+    }
+    return false;
+}
+
+void render_mark_opaque(Object *o)
+{
+    const Texture *tx = o->texture ? o->texture : &texture_default;
+    bool opaque = !o->cls->hit_textures &&
+                  (texture_is_rgb(tx) || pigment_opaque(tx->pigment, 0));
+    if (opaque)
+        o->flags |= OBJ_OPAQUE;
+    else
+        o->flags &= ~OBJ_OPAQUE;
+    if (o->cls->csg) {
+        Csg *c = (Csg *)o;
+        for (int i = 0; i < c->n; i++)
+            render_mark_opaque(c->children[i]);
+    }
+}
+
 /* State of one shadow feeler while the BVH hands it objects. */
 typedef struct Feeler {
     const Ray *r;
@@ -170,19 +222,25 @@ static bool feeler_visit(void *vf, const Object *o)
     f->hl.n = 0;
     bvh_count(f->counts, o, object_intersect(o, f->r, f->tmin, f->tmax, &f->hl));
     for (int k = 0; k < f->hl.n; k++) {
-        Vec3 q = v3_madd(f->r->o, f->r->d, f->hl.hits[k].t);
-        SurfaceTex st[OBJ_HIT_TEXTURES];
-        int ns = render_hit_surface(&f->hl.hits[k], q, st);
-        /* Several textures (a mesh triangle's per-vertex ones): the
-         * weighted mean of their filters, as each is shaded on its own. */
+        const Hit *h = &f->hl.hits[k];
+        /* An OBJ_OPAQUE surface stops the light whatever its pigment is
+         * at the crossing: no lookup. */
+        bool opaque = (h->obj->flags & OBJ_OPAQUE) != 0;
         Rgb pass = rgb(0, 0, 0);
-        bool opaque = true;
-        for (int i = 0; i < ns; i++) {
-            Colour c = st[i].pc;
-            if (c.f != 0.0 || c.t != 0.0)
-                opaque = false;
-            pass = rgb_add(pass, rgb_scale(rgb(c.f * c.r + c.t, c.f * c.g + c.t,
-                                               c.f * c.b + c.t), st[i].w));
+        if (!opaque) {
+            Vec3 q = v3_madd(f->r->o, f->r->d, h->t);
+            SurfaceTex st[OBJ_HIT_TEXTURES];
+            int ns = render_hit_surface(h, q, st);
+            /* Several textures (a mesh triangle's per-vertex ones): the
+             * weighted mean of their filters, as each is shaded on its own. */
+            opaque = true;
+            for (int i = 0; i < ns; i++) {
+                Colour c = st[i].pc;
+                if (c.f != 0.0 || c.t != 0.0)
+                    opaque = false;
+                pass = rgb_add(pass, rgb_scale(rgb(c.f * c.r + c.t, c.f * c.g + c.t,
+                                                   c.f * c.b + c.t), st[i].w));
+            }
         }
         if (opaque) {
             f->lc = rgb(0, 0, 0);

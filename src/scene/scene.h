@@ -340,7 +340,10 @@ enum {
     OBJ_NO_IMAGE = 1u << 3,
     OBJ_NO_REFLECTION = 1u << 4,
     OBJ_DOUBLE_ILLUMINATE = 1u << 5,
-    OBJ_NO_RADIOSITY = 1u << 6 /* invisible to radiosity sample rays */
+    OBJ_NO_RADIOSITY = 1u << 6, /* invisible to radiosity sample rays */
+    /* Set by the renderer before tracing (render_mark_opaque): no point
+     * of the surface lets light through (zero filter and transmit). */
+    OBJ_OPAQUE = 1u << 7
 };
 
 /* Common header of every object; kinds embed it first.  40 bytes on LP64:
