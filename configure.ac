@@ -5,6 +5,13 @@ AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Wno-portability silent-rules])
 AM_SILENT_RULES([yes])
+# C at -O3 unless the user sets CFLAGS (issue 6): against -O2, 5-10 % less
+# CPU time on the conformance scenes (perf task-clock, min of 5, 960x720,
+# basics 157 -> 141 ms, showcase 653 -> 598 ms under load 8) and the same
+# bytes in every scene's picture (-std=c11 keeps floating-point
+# contraction off, and no -ffast-math: no reassociation).  C++ (the CGAL
+# checks) keeps autoconf's -O2.
+: ${CFLAGS="-g -O3"}
 AC_PROG_CC
 AC_PROG_CXX
 AM_PROG_AR

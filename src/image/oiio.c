@@ -63,8 +63,10 @@ static void *module_try(const char *path, const char *entry)
     void *sym;
     if (!h) {
         if (access(path, F_OK) == 0 && !module_load_failure[0])
-            snprintf(module_load_failure, sizeof module_load_failure, " (%s could not be loaded: %s)",
-                     path, dlerror());
+            /* Each part cut to fit the buffer (GCC -O3 warns of the
+             * truncation of a 4 KiB path otherwise). */
+            snprintf(module_load_failure, sizeof module_load_failure,
+                     " (%.240s could not be loaded: %.240s)", path, dlerror());
         return NULL;
     }
     sym = dlsym(h, entry);

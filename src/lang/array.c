@@ -24,7 +24,9 @@ static void parse_init(Parser *P, Array *a, int d, int base, int stride)
             lang_error(P, "too many elements in array initialiser (dimension %d has size %d)",
                        d + 1, a->dims[d]);
         int sub = stride / a->dims[d];
-        if (d + 1 < a->ndims) {
+        /* ndims <= ARRAY_MAX_DIMS always; the second test says so to the
+         * compiler (GCC -O3 inlines the recursion and warned of dims[5]). */
+        if (d + 1 < a->ndims && d + 1 < ARRAY_MAX_DIMS) {
             parse_init(P, a, d + 1, base + i * sub, sub);
         } else {
             Token at = P->tok;

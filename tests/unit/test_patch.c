@@ -132,7 +132,7 @@ int main(void)
                 /* Aim from above along a slightly tilted direction. */
                 Vec3 dir = v3_norm(v3(0.05, -1, 0.03));
                 Vec3 org = v3_sub(c, v3_scale(dir, 10));
-                Hit h;
+                Hit h = {0}; /* set by hits() or below; GCC -O3 could not tell */
                 int n = hits(o, org, dir, &h);
                 Vec3 p = v3_madd(org, dir, n ? h.t : 0);
                 /* The nearest hit may be another fold of the patch in front:
