@@ -124,3 +124,42 @@ Material *tex_parse_material(Parser *P)
     lang_expect_close(P, '}', "material", &open);
     return m;
 }
+
+/* Deepest pigment nesting tex_may_show_through() follows; deeper counts as
+ * possibly transparent (a refusal, never a wrong picture). */
+#define TEX_SHOW_DEPTH 16
+
+static bool pigment_may_show_through(const Pigment *p, int depth)
+{
+    if (!p)
+        return false;
+    if (depth > TEX_SHOW_DEPTH)
+        return true;
+    switch (p->kind) {
+    case PIG_SOLID:
+        return p->colour.f != 0.0 || p->colour.t != 0.0;
+    case PIG_INLINE_RGB:
+        return false;
+    case PIG_CHECKER:
+        return pigment_may_show_through(p->sub[0], depth + 1) ||
+               pigment_may_show_through(p->sub[1], depth + 1);
+    case PIG_PATTERN:
+        if (!p->map)
+            return false; /* the built-in maps are opaque */
+        for (int i = 0; i < p->map->n; i++) {
+            const MapEntry *e = &p->map->e[i];
+            if (e->pigment ? pigment_may_show_through(e->pigment, depth + 1)
+                           : e->colour.f != 0.0 || e->colour.t != 0.0)
+                return true;
+        }
+        return false;
+    case PIG_IMAGE:
+        return true;
+    }
+    return true;
+}
+
+bool tex_may_show_through(const Texture *t)
+{
+    return !texture_is_rgb(t) && pigment_may_show_through(t->pigment, 0);
+}

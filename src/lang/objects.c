@@ -96,7 +96,22 @@ static bool parse_modifier(Parser *P, Object **op)
         tex_set_finish(P, own_texture(P, o), f);
         return true;
     }
-    case TOK_TEXTURE: o->texture = tex_parse_texture(P); return true;
+    case TOK_TEXTURE: {
+        /* A texture given to an object that has one already is layered
+         * over it in POV-Ray 3.7 (measured: object { S texture { T } }
+         * with T of filter .5 over S's red equals texture { R } texture
+         * { T }).  An opaque top layer hides the rest, so replacing is
+         * then the same picture; a layer that may show through is
+         * refused rather than drawn without what lies under it. */
+        Token at = P->tok;
+        Texture *t = tex_parse_texture(P);
+        if (o->texture && tex_may_show_through(t))
+            lang_error_at(P, &at, PT_ERR_UNSUPPORTED,
+                          "a texture with filter or transmit layered over the object's own "
+                          "texture (layered textures) is not supported yet");
+        o->texture = t;
+        return true;
+    }
     case TOK_MATERIAL: {
         Token use = P->tok;
         Material *m = tex_parse_material(P);
