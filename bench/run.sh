@@ -9,8 +9,9 @@
 # alternately, RUNS times each (5; 3 for the sphere loops).  Both use every
 # core (2 threads here).  Two clocks:
 #   compute: each program's own phase report — POV-Ray's Parse + Bounding
-#            + Trace seconds (its end-of-run statistics), povtrace's Parse +
-#            Prepare + Trace seconds (+V statistics);
+#            + Radiosity + Photon + Trace seconds (its end-of-run
+#            statistics), povtrace's Parse + Prepare + Trace seconds (+V
+#            statistics; its Trace includes the radiosity pretrace);
 #   wall:    the whole process, with its peak RSS (bench/runcmd, wait4).
 # Prints medians and ratios (povray / povtrace: > 1 means povtrace is
 # faster or smaller) to stdout and BUILD_DIR/bench/out/bench.txt, and
@@ -61,10 +62,13 @@ one() {
             case "$1" in median_ms=*) break ;; esac
             grep -q 'Timed out waiting for worker thread' "$tmp/log" && [ $try -lt 3 ] || break
         done
-        for k in Parse Bounding Trace; do
+        # POV-Ray reports its radiosity pretrace and photon shooting apart
+        # from Trace Time; povtrace's Trace Time includes both, so they are
+        # added to POV-Ray's trace column.
+        for k in Parse Bounding Trace Radiosity Photon; do
             v=$(sed -n "s/.*$k Time:.*(\([0-9.]*\) seconds).*/\1/p" "$tmp/log" | head -n 1)
             printf '%s ' "${v:-0}"
-        done >"$tmp/phase"
+        done | awk '{ printf "%s %s %.3f ", $1, $2, $3 + $4 + $5 }' >"$tmp/phase"
     fi
     case "$1" in median_ms=*) ;; *) echo "run.sh: $prog failed on $scene" >&2; cat "$tmp/log" >&2; exit 1 ;; esac
     echo "$tag $(cat "$tmp/phase") ${1#median_ms=} ${3#median_rss_kb=}" >>"$tmp/res"
