@@ -621,17 +621,19 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     if (mode == BVH_FORCE_LIST || n < (mode == BVH_AUTO ? BVH_MIN_OBJECTS : 1))
         return flat_list(b, objs, n);
     Build bd = {0};
-    bd.ref = pt_malloc((size_t)n * sizeof *bd.ref);
+    /* A big buffer (huge pages): filling it was 60 % of the 1M-sphere
+     * loop's page faults. */
+    bd.ref = pt_big_calloc((size_t)n * sizeof *bd.ref);
     if (!bd.ref)
         return false;
     Range all;
     int nb, nu;
     if (!fill_refs(&bd, objs, n, threads, &all, &nb, &nu)) {
-        pt_free(bd.ref);
+        pt_big_free(bd.ref);
         return false;
     }
     if (nb == 0 || (mode == BVH_AUTO && nb < BVH_MIN_OBJECTS)) {
-        pt_free(bd.ref);
+        pt_big_free(bd.ref);
         return flat_list(b, objs, n);
     }
     b->objs = objs;
@@ -645,7 +647,7 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     if (b->nodes)
         advise_huge(b->nodes, (size_t)(2 * nb) * sizeof *b->nodes);
     if (!b->nodes || !b->order || (nu && (!b->unbounded || !b->unb_order))) {
-        pt_free(bd.ref);
+        pt_big_free(bd.ref);
         bvh_free(b);
         return false;
     }
@@ -662,7 +664,7 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     bd.page = pg > 0 ? (size_t)pg : 4096;
     /* Fills b->order (leaf order: scene indices) subtree by subtree. */
     build_sub(&bd, 0, 0, (uint32_t)nb, &all, 0, UINT32_MAX);
-    pt_free(bd.ref);
+    pt_big_free(bd.ref);
     b->n_nodes = (int)atomic_load(&bd.used);
     b->n_prims = nb;
     BvhNode *shrunk = pt_realloc(b->nodes, (size_t)b->n_nodes * sizeof *b->nodes);

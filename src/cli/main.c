@@ -3,6 +3,7 @@
  * API, writes the image, and prints diagnostics to stderr.  Exit status:
  * 0 success, 1 any error. */
 #include <errno.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -156,7 +157,7 @@ static int run(CliOptions *o)
         goto fail;
     }
     npx = (size_t)o->pt.width * (size_t)o->pt.height;
-    rgba = pt_calloc(npx * 4, sizeof *rgba);
+    rgba = npx <= SIZE_MAX / (4 * sizeof *rgba) ? pt_big_calloc(npx * 4 * sizeof *rgba) : NULL;
     if (!rgba)
         goto nomem;
     if (pt_render(scene, &o->pt, rgba, &stats, &err) != PT_OK) {
@@ -171,7 +172,7 @@ static int run(CliOptions *o)
     }
     if (o->pt.verbose)
         print_stats(&o->pt, &stats, out);
-    pt_free(rgba);
+    pt_big_free(rgba);
     pt_scene_free(scene);
     pt_free(out);
     pt_free(in);
@@ -180,7 +181,7 @@ static int run(CliOptions *o)
 nomem:
     fputs("povtrace: error: out of memory\n", stderr);
 fail:
-    pt_free(rgba);
+    pt_big_free(rgba);
     if (scene)
         pt_scene_free(scene);
     pt_free(out);

@@ -2,6 +2,7 @@
  * convenience that renders into a temporary buffer and writes it.  Kept in
  * its own file so programs that only write images do not pull in the
  * renderer from the static library. */
+#include <stdint.h>
 #include <string.h>
 
 #include "povtrace.h"
@@ -25,7 +26,7 @@ int pt_render_to_file(PtScene *scene, const PtOptions *opt, const char *path,
         return PT_ERR_OPTION;
     }
     npx = (size_t)opt->width * (size_t)opt->height;
-    rgba = pt_calloc(npx * 4, sizeof *rgba);
+    rgba = npx <= SIZE_MAX / (4 * sizeof *rgba) ? pt_big_calloc(npx * 4 * sizeof *rgba) : NULL;
     if (!rgba) {
         if (err) {
             err->code = PT_ERR_NOMEM;
@@ -37,6 +38,6 @@ int pt_render_to_file(PtScene *scene, const PtOptions *opt, const char *path,
     if (rc == PT_OK)
         rc = pt_image_write(path, rgba, opt->width, opt->height,
                             pt_scene_working_gamma(scene), opt, err);
-    pt_free(rgba);
+    pt_big_free(rgba);
     return rc;
 }

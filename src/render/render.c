@@ -448,7 +448,7 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         p.kind = PASS_PLAIN;
         run_pass(&p, wk, nt);
     } else if (opt->aa_method == 2) {
-        Sample *cor = pt_malloc(((size_t)w + 1) * ((size_t)h + 1) * sizeof *cor);
+        Sample *cor = pt_big_calloc(((size_t)w + 1) * ((size_t)h + 1) * sizeof *cor);
         if (!cor) {
             rc = fail(err, PT_ERR_NOMEM, "out of memory");
         } else {
@@ -459,13 +459,13 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
             p.jobs = y1 - y0;
             p.kind = PASS_METHOD2;
             run_pass(&p, wk, nt);
-            pt_free(cor);
+            pt_big_free(cor);
         }
     } else {
         size_t np = (size_t)w * (size_t)h;
-        Sample *cen = pt_malloc(np * sizeof *cen);
-        Sample *grid = pt_malloc(np * sizeof *grid);
-        unsigned char *fl = pt_calloc(np, 1);
+        Sample *cen = pt_big_calloc(np * sizeof *cen);
+        Sample *grid = pt_big_calloc(np * sizeof *grid);
+        unsigned char *fl = pt_big_calloc(np);
         if (!cen || !grid || !fl) {
             rc = fail(err, PT_ERR_NOMEM, "out of memory");
         } else {
@@ -481,9 +481,9 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
             p.jobs = p.bw * bh;
             run_pass(&p, wk, nt);
         }
-        pt_free(cen);
-        pt_free(grid);
-        pt_free(fl);
+        pt_big_free(cen);
+        pt_big_free(grid);
+        pt_big_free(fl);
     }
     double t2 = now_seconds();
     if (stats) {

@@ -10,6 +10,14 @@ void *pt_malloc(size_t n);
 void *pt_calloc(size_t n, size_t size);
 void *pt_realloc(void *p, size_t n);
 void pt_free(void *p);
+/* Contract: n zeroed bytes, 16-byte aligned, for a large buffer filled
+ * soon after (a framebuffer, a sample grid, a BVH array); NULL when out
+ * of memory.  From PT_BIG_MIN bytes up the buffer starts on a 2 MiB
+ * boundary and is offered to the kernel for transparent huge pages, so
+ * filling it takes a page fault per 2 MiB instead of per 4 KiB.  Free
+ * with pt_big_free (never pt_free); pt_big_free(NULL) does nothing. */
+void *pt_big_calloc(size_t n);
+void pt_big_free(void *p);
 /* Make the allocation after `n` more succeed fail (n < 0: never fail). */
 void pt_alloc_fail_after(long n);
 

@@ -79,10 +79,42 @@ static void test_big_and_dup(void)
     arena_free(&a);
 }
 
+/* util/alloc.c's large buffers: zeroed, aligned (2 MiB from 512 KiB up,
+ * 16 bytes below), writable to the last byte, apart from each other;
+ * out of memory gives NULL; freeing NULL does nothing. */
+static void test_big_calloc(void)
+{
+    size_t sizes[] = {1, 100, 4096, (512u << 10) - 1, 512u << 10, 1228800, 2u << 20, (5u << 20) + 3};
+    enum { NS = sizeof sizes / sizeof sizes[0] };
+    unsigned char *p[NS];
+    for (int i = 0; i < NS; i++) {
+        size_t n = sizes[i];
+        p[i] = pt_big_calloc(n);
+        size_t align = n >= (512u << 10) ? (2u << 20) : 16;
+        char what[80];
+        snprintf(what, sizeof what, "big_calloc: %zu bytes, aligned to %zu and zeroed", n, align);
+        check(p[i] && (uintptr_t)p[i] % align == 0 && all_zero(p[i], n), what);
+        if (p[i])
+            memset(p[i], 0x40 + i, n);
+    }
+    for (int i = 0; i < NS; i++) {
+        size_t n = sizes[i];
+        check(p[i] && p[i][0] == 0x40 + i && p[i][n - 1] == 0x40 + i, "big_calloc: contents kept");
+        pt_big_free(p[i]);
+    }
+    pt_big_free(NULL);
+    pt_alloc_fail_after(0);
+    void *q = pt_big_calloc(3u << 20);
+    pt_alloc_fail_after(-1);
+    check(q == NULL, "big_calloc: out of memory gives NULL");
+    check(pt_big_calloc(SIZE_MAX - 8) == NULL, "big_calloc: a size that cannot be padded gives NULL");
+}
+
 int main(void)
 {
     test_many();
     test_big_and_dup();
+    test_big_calloc();
     printf("test_arena: %d checks, %d failures\n", checks, failures);
     return failures ? 1 : 0;
 }
