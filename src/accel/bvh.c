@@ -255,7 +255,7 @@ size_t bvh_bytes(const Bvh *b)
 void bvh_free(Bvh *b)
 {
     pt_free(b->nodes);
-    pt_free(b->order);
+    pt_big_free(b->order);
     pt_free(b->boxes);
     pt_free(b->unbounded);
     pt_free(b->unb_order);

@@ -465,25 +465,6 @@ static void build_sub(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const 
         refs_release(bd, lo, hi);
 }
 
-/* Transparent huge pages for the part of [p, p + n) on 2 MiB boundaries:
- * the node array of 10^6 spheres is ~38 MB written once in build order,
- * and taking its page faults 4 KiB at a time was an eighth of the build's
- * time on this VM (perf: the first store to each node page).  Advice only:
- * without huge pages the array works the same. */
-#define BVH_HUGE_PAGE (2u * 1024 * 1024)
-static void advise_huge(void *p, size_t n)
-{
-#ifdef MADV_HUGEPAGE
-    uintptr_t a = ((uintptr_t)p + BVH_HUGE_PAGE - 1) & ~(uintptr_t)(BVH_HUGE_PAGE - 1);
-    uintptr_t e = ((uintptr_t)p + n) & ~(uintptr_t)(BVH_HUGE_PAGE - 1);
-    if (e > a)
-        (void)madvise((void *)a, e - a, MADV_HUGEPAGE);
-#else
-    (void)p;
-    (void)n;
-#endif
-}
-
 /* An object the tree can hold: a finite, non-empty, NaN-free world box.
  * Everything else (planes, infinite CSG, boxes a kind could not bound) goes
  * to the unbounded list, which costs speed, never hits. */
@@ -638,14 +619,17 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     }
     b->objs = objs;
     b->nodes = pt_malloc((size_t)(2 * nb) * sizeof *b->nodes);
-    b->order = pt_malloc((size_t)nb * sizeof *b->order);
+    b->order = pt_big_calloc((size_t)nb * sizeof *b->order);
     if (nu) {
         b->unbounded = pt_malloc((size_t)nu * sizeof *b->unbounded);
         b->unb_order = pt_malloc((size_t)nu * sizeof *b->unb_order);
     }
     bd.nodes = b->nodes;
+    /* The node array of 10^6 spheres is ~38 MB written once in build
+     * order; its 4 KiB page faults were an eighth of the build's time on
+     * this VM (perf: the first store to each node page). */
     if (b->nodes)
-        advise_huge(b->nodes, (size_t)(2 * nb) * sizeof *b->nodes);
+        pt_advise_huge(b->nodes, (size_t)(2 * nb) * sizeof *b->nodes);
     if (!b->nodes || !b->order || (nu && (!b->unbounded || !b->unb_order))) {
         pt_big_free(bd.ref);
         bvh_free(b);

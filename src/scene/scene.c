@@ -120,6 +120,9 @@ static bool grow(void **arr, int n, size_t elem)
         void *p = pt_realloc(*arr, (size_t)cap * elem);
         if (!p)
             return false;
+        /* The new half is filled next: huge pages for it (the object
+         * array of the 1M-sphere loop was half its page faults). */
+        pt_advise_huge((char *)p + (size_t)n * elem, (size_t)(cap - n) * elem);
         *arr = p;
     }
     return true;

@@ -63,3 +63,16 @@ void pt_big_free(void *p)
     if (p)
         pt_free(((void **)p)[-1]);
 }
+
+void pt_advise_huge(void *p, size_t n)
+{
+#ifdef MADV_HUGEPAGE
+    uintptr_t a = ((uintptr_t)p + PT_HUGE_PAGE - 1) & ~(uintptr_t)(PT_HUGE_PAGE - 1);
+    uintptr_t e = ((uintptr_t)p + n) & ~(uintptr_t)(PT_HUGE_PAGE - 1);
+    if (e > a)
+        (void)madvise((void *)a, e - a, MADV_HUGEPAGE);
+#else
+    (void)p;
+    (void)n;
+#endif
+}

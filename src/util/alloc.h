@@ -18,6 +18,10 @@ void pt_free(void *p);
  * with pt_big_free (never pt_free); pt_big_free(NULL) does nothing. */
 void *pt_big_calloc(size_t n);
 void pt_big_free(void *p);
+/* Advice: transparent huge pages for the part of [p, p + n) that lies on
+ * 2 MiB boundaries, for a malloc'd array about to be filled (the buffer
+ * works the same without them). */
+void pt_advise_huge(void *p, size_t n);
 /* Make the allocation after `n` more succeed fail (n < 0: never fail). */
 void pt_alloc_fail_after(long n);
 
