@@ -1,12 +1,14 @@
 # tests/csg.mk — tests of CSG (csg.c), polygon and triangles (polygon.c,
 # triangle.c): unit tests, the exact-arithmetic check, and the feature
 # scenes compared with POV-Ray 3.7 (run by tests/conformance/check-scene.sh).
-check_PROGRAMS += tests/unit/test_csg tests/unit/test_polytri
+check_PROGRAMS += tests/unit/test_csg tests/unit/test_csg_region tests/unit/test_polytri
 tests_unit_test_csg_SOURCES = tests/unit/test_csg.c tests/unit/shape_check.h
 tests_unit_test_csg_LDADD = $(PT_LIBS)
+tests_unit_test_csg_region_SOURCES = tests/unit/test_csg_region.c tests/unit/shape_check.h
+tests_unit_test_csg_region_LDADD = $(PT_LIBS)
 tests_unit_test_polytri_SOURCES = tests/unit/test_polytri.c
 tests_unit_test_polytri_LDADD = $(PT_LIBS)
-TESTS += tests/unit/test_csg tests/unit/test_polytri
+TESTS += tests/unit/test_csg tests/unit/test_csg_region tests/unit/test_polytri
 
 CSG_SCENES = \
 	scenes/prim_cylinder.pov \

@@ -379,6 +379,7 @@ typedef struct Csg {
     Object **children;
     BBox *boxes; /* children's world boxes (n of them), filled by object_prepare() */
     int n;
+    BBox bound; /* the node's world box, filled by object_prepare() */
 } Csg;
 
 Object *sphere_new(Arena *a, Vec3 centre, double radius);

@@ -278,7 +278,10 @@ static Vec3 csg_normal(const Object *o, Vec3 p, const Hit *h)
  *    { ... } }` still reaches the untextured children (measured); doing it
  *    here has the same effect;
  *  - every child is prepared and its world box recorded in c->boxes, so
- *    csg_intersect can cull by box and csg_bounds can join them. */
+ *    csg_intersect can cull by box; the node's own box, joined or met from
+ *    those and narrowed by csg_region_box(), goes into c->bound. */
+static BBox csg_children_box(const Csg *c);
+
 static void csg_prepare(Object *o)
 {
     Csg *c = (Csg *)o;
@@ -291,13 +294,20 @@ static void csg_prepare(Object *o)
         object_prepare(ch);
         c->boxes[i] = object_world_box(ch);
     }
+    c->bound = csg_region_box(c, csg_children_box(c));
 }
 
-/* Contract: the node's world box (its transform is always NULL), from the
- * children's boxes csg_prepare() recorded. */
+/* Contract: the node's world box, as csg_prepare() left it (bbox_infinite()
+ * before that). */
 static BBox csg_bounds(const Object *o)
 {
-    const Csg *c = (const Csg *)o;
+    return ((const Csg *)o)->bound;
+}
+
+/* Contract: the node's world box (its transform is always NULL) from the
+ * children's boxes csg_prepare() recorded. */
+static BBox csg_children_box(const Csg *c)
+{
     if (c->n == 0) {
         BBox e = {v3(0, 0, 0), v3(0, 0, 0)};
         return e;
@@ -359,6 +369,7 @@ Object *csg_new(Arena *a, CsgKind kind, Object *const *children, int n)
         return NULL;
     c->base.cls = &csg_class;
     c->kind = kind;
+    c->bound = bbox_infinite();
     if (n > 0) {
         c->children = arena_dup(a, children, (size_t)n * sizeof *children);
         c->boxes = arena_alloc(a, (size_t)n * sizeof *c->boxes);

@@ -5,7 +5,7 @@ libpovtrace_a_SOURCES += src/shapes/cylinder.c src/shapes/cone.c src/shapes/toru
 	src/shapes/disc.c src/shapes/quadric.c
 # CSG, polygon and triangles (and the parser of the issue-3 shapes, which
 # lives with the language in src/lang/shapes.c).
-libpovtrace_a_SOURCES += src/shapes/csg.h src/shapes/csg.c src/shapes/polytri.h \
+libpovtrace_a_SOURCES += src/shapes/csg.h src/shapes/csg.c src/shapes/csg_region.c src/shapes/polytri.h \
 	src/shapes/polygon.c src/shapes/triangle.c src/lang/shapes.h src/lang/shapes.c
 # bicubic_patch (POV-Ray's tessellation and the exact mode) and mesh/mesh2.
 libpovtrace_a_SOURCES += src/shapes/bicubic.h src/shapes/bicubic.c src/shapes/bicubic_tess.c src/shapes/bicubic_exact.c \
