@@ -66,8 +66,16 @@ void bvh_count_slow(BvhCounts *c, const Object *o, int hits)
             k = BVH_KINDS - 1;
         }
     }
-    if (c->cls[k] == o->cls)
-        c->slot[bvh_class_hash(o->cls)] = (unsigned char)(k + 1);
+    if (c->cls[k] == o->cls) {
+        /* the class's own entry, else the next one; a taken pair is left
+         * to its first two classes (overwriting would make two classes
+         * that hash alike evict each other on every call) */
+        unsigned h = bvh_class_hash(o->cls), h2 = (h + 1) & (BVH_CLASS_HASH - 1);
+        if (!c->slot[h])
+            c->slot[h] = (unsigned char)(k + 1);
+        else if (!c->slot[h2])
+            c->slot[h2] = (unsigned char)(k + 1);
+    }
     c->tests++;
     c->kind_tests[k]++;
     c->kind_hits[k] += hits > 0;

@@ -80,9 +80,10 @@ typedef struct BvhCounts {
     const ObjectClass *cls[BVH_KINDS];
     unsigned long long kind_tests[BVH_KINDS], kind_hits[BVH_KINDS];
     int n_kinds;
-    /* 1 + the slot in cls[] of the class hashing here (bvh_class_hash);
-     * 0: none yet.  A guess, checked against cls[] (two classes may hash
-     * alike: the later one then takes the slow path). */
+    /* 1 + the slot in cls[] of a class hashing here or to the entry
+     * before (bvh_class_hash; two classes may hash alike, the second then
+     * takes the next entry); 0: none yet.  A guess, checked against
+     * cls[] (a third alike takes the slow path). */
     unsigned char slot[BVH_CLASS_HASH];
 } BvhCounts;
 
@@ -100,14 +101,18 @@ void bvh_count_slow(BvhCounts *c, const Object *o, int hits);
  * was a call with a linear search). */
 static inline void bvh_count(BvhCounts *c, const Object *o, int hits)
 {
-    unsigned s = c->slot[bvh_class_hash(o->cls)];
-    if (s && c->cls[s - 1] == o->cls) {
-        c->tests++;
-        c->kind_tests[s - 1]++;
-        c->kind_hits[s - 1] += hits > 0;
-        return;
+    unsigned h = bvh_class_hash(o->cls);
+    unsigned s = c->slot[h];
+    if (!(s && c->cls[s - 1] == o->cls)) {
+        s = c->slot[(h + 1) & (BVH_CLASS_HASH - 1)];
+        if (!(s && c->cls[s - 1] == o->cls)) {
+            bvh_count_slow(c, o, hits);
+            return;
+        }
     }
-    bvh_count_slow(c, o, hits);
+    c->tests++;
+    c->kind_tests[s - 1]++;
+    c->kind_hits[s - 1] += hits > 0;
 }
 
 /* Nearest hit with t in (tmin, tmax) among objects with none of skip_flags;
