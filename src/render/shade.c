@@ -271,6 +271,7 @@ Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light 
                 .counts = &cnt->bvh};
     hitlist_init(&f.hl, buf, 16);
     f.hl.skip = OBJ_NO_SHADOW; /* union/merge children with no_shadow (csg.c) */
+    f.hl.stop_opaque = true;   /* feeler_visit stops at the first opaque crossing */
     ptrdiff_t li = l - ctx->scene->lights;
     if (li >= 0 && li < RENDER_SHADOW_CACHE) {
         /* An opaque crossing of the cached blocker settles it: the product

@@ -49,6 +49,10 @@ typedef struct HitList {
     int n, cap;
     bool heap; /* hits was malloc'd by hitlist_push */
     unsigned skip;
+    /* The caller reads the hits in list order and stops at the first
+     * whose leaf is OBJ_OPAQUE (a shadow feeler), so an object may end its
+     * list there (false after hitlist_init). */
+    bool stop_opaque;
 } HitList;
 
 /* Inline, as push and free: every ray and every object test uses them
@@ -60,6 +64,7 @@ static inline void hitlist_init(HitList *l, Hit *buf, int cap)
     l->cap = cap;
     l->heap = false;
     l->skip = 0;
+    l->stop_opaque = false;
 }
 /* The slow paths of push and free (scene.c): a full list grows (onto the
  * heap), a heap list is freed. */

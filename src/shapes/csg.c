@@ -210,6 +210,11 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
      * scenes/csg_child_flags' variant; leaving the child in the inside
      * test, or testing the leaf of each crossing, is no closer). */
     unsigned hide = (c->kind == CSG_UNION || c->kind == CSG_MERGE) ? out->skip : 0;
+    /* A caller that stops at the first opaque hit (a shadow feeler) gets
+     * the list up to the first kept one; the children still list all their
+     * hits, since this node may reject the one a child would stop at. */
+    bool stop = out->stop_opaque;
+    out->stop_opaque = false;
     for (int i = 0; i < last; i++) {
         const Object *ch = c->children[i];
         if (ch->flags & hide)
@@ -223,11 +228,17 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
             Hit h = out->hits[k];
             Probe q = {.p = v3_madd(r->o, r->d, h.t), .h = &h};
             q.scale = inf_norm(q.p) + fabs(h.t) * inf_norm(r->d);
-            if (csg_keep(c, i, &q, hide))
+            if (csg_keep(c, i, &q, hide)) {
                 out->hits[w++] = h;
+                if (stop && (h.obj->flags & OBJ_OPAQUE))
+                    break;
+            }
         }
         out->n = w;
+        if (stop && w > start && (out->hits[w - 1].obj->flags & OBJ_OPAQUE))
+            break;
     }
+    out->stop_opaque = stop;
     return out->n - n0;
 }
 

@@ -103,12 +103,59 @@ static void test_hidden_children(Arena *ar)
           "difference ignores its child's no_image");
 }
 
+/* The hits of o along the x axis from x = -5 into ts (at most 8), in list
+ * order, for a caller that stops at the first opaque hit; how many. */
+static int stop_hits(Object *o, double ts[8])
+{
+    object_prepare(o);
+    Hit buf[8];
+    HitList hl;
+    hitlist_init(&hl, buf, 8);
+    hl.stop_opaque = true;
+    Ray r = {v3(-5, 0, 0), v3(1, 0, 0)};
+    object_intersect(o, &r, 0, 1e30, &hl);
+    int n = hl.n < 8 ? hl.n : 8;
+    for (int i = 0; i < n; i++)
+        ts[i] = hl.hits[i].t;
+    check(hl.stop_opaque, "stop_opaque is left as the caller set it");
+    hitlist_free(&hl);
+    return n;
+}
+
+/* A shadow feeler's list (HitList.stop_opaque) ends at the first kept hit
+ * of an opaque leaf; a child's own first hit, which the node may reject,
+ * does not end the node's list. */
+static void test_stop_opaque(Arena *ar)
+{
+    Object *A = sphere_new(ar, v3(-0.5, 0, 0), 1), *B = sphere_new(ar, v3(0.5, 0, 0), 1);
+    A->flags |= OBJ_OPAQUE;
+    B->flags |= OBJ_OPAQUE;
+    double t[8];
+    /* intersection: A's entry 3.5 is outside B, its exit 5.5 is kept */
+    Object *in = csg2(ar, CSG_INTERSECTION, A, B);
+    check(stop_hits(in, t) == 1 && near(t[0], 5.5), "intersection stops at A's kept exit");
+    /* union (A, B) inside an intersection with C (x from 0 to 2): the
+     * union lists all of A's hits, so A's exit at x = 0.5 still counts */
+    Object *C = sphere_new(ar, v3(1, 0, 0), 1);
+    C->flags |= OBJ_OPAQUE;
+    Object *nest = csg2(ar, CSG_INTERSECTION, csg2(ar, CSG_UNION, A, B), C);
+    check(stop_hits(nest, t) == 1 && near(t[0], 5.5),
+          "nested: the child's rejected hit is no stop");
+    /* a non-opaque leaf does not stop the list */
+    Object *D = sphere_new(ar, v3(-0.5, 0, 0), 1), *E = sphere_new(ar, v3(0.5, 0, 0), 1);
+    E->flags |= OBJ_OPAQUE;
+    Object *u = csg2(ar, CSG_UNION, D, E);
+    check(stop_hits(u, t) == 3 && near(t[0], 3.5) && near(t[1], 5.5) && near(t[2], 4.5),
+          "union: D's two hits, then E's entry");
+}
+
 int main(void)
 {
     Arena ar;
     arena_init(&ar);
     Object *A = sphere_new(&ar, v3(-0.5, 0, 0), 1), *B = sphere_new(&ar, v3(0.5, 0, 0), 1);
     test_hidden_children(&ar);
+    test_stop_opaque(&ar);
 
     /* union: all four surfaces. */
     Object *u = csg2(&ar, CSG_UNION, A, B);
