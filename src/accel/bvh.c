@@ -167,6 +167,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
                  .counts = counts, .best_entry = NAN};
     hitlist_init(&s.hl, buf, 16);
     s.hl.skip = skip_flags;
+    s.hl.nearest_only = true; /* near_try's choice depends on o's nearest hit alone */
     for (int i = 0; i < b->n_unbounded; i++)
         near_try(&s, b->unbounded[i], b->unb_order[i]);
     RayBox p = raybox_pre(r->o, r->d);

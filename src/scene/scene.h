@@ -53,6 +53,10 @@ typedef struct HitList {
      * whose leaf is OBJ_OPAQUE (a shadow feeler), so an object may end its
      * list there (false after hitlist_init). */
     bool stop_opaque;
+    /* The caller uses only the hit of least t (the first listed of equal
+     * ones: bvh_nearest), so an object may leave out hits that are no
+     * nearer than one it listed before them (false after hitlist_init). */
+    bool nearest_only;
 } HitList;
 
 /* Inline, as push and free: every ray and every object test uses them
@@ -65,6 +69,7 @@ static inline void hitlist_init(HitList *l, Hit *buf, int cap)
     l->heap = false;
     l->skip = 0;
     l->stop_opaque = false;
+    l->nearest_only = false;
 }
 /* The slow paths of push and free (scene.c): a full list grows (onto the
  * heap), a heap list is freed. */

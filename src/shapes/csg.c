@@ -215,21 +215,33 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
      * hits, since this node may reject the one a child would stop at. */
     bool stop = out->stop_opaque;
     out->stop_opaque = false;
+    /* A caller that wants only the nearest hit (bvh_nearest) gets the
+     * kept hits that were the nearest so far when found: once a hit is
+     * kept, the later children are asked only up to it, and hits of a
+     * child beyond it are not tested.  The children themselves list all
+     * their hits in that interval (the node decides which it keeps). */
+    bool nearest = out->nearest_only;
+    out->nearest_only = false;
+    double tcut = tmax;
     for (int i = 0; i < last; i++) {
         const Object *ch = c->children[i];
         if (ch->flags & hide)
             continue;
-        if (!ray_meets_box(&c->boxes[i], &sr, tmin, tmax))
+        if (!ray_meets_box(&c->boxes[i], &sr, tmin, tcut))
             continue;
         int start = out->n;
-        object_intersect(ch, r, tmin, tmax, out);
+        object_intersect(ch, r, tmin, tcut, out);
         int w = start;
         for (int k = start; k < out->n; k++) {
             Hit h = out->hits[k];
+            if (nearest && !(h.t < tcut))
+                continue; /* not nearer than a kept hit: the caller ignores it */
             Probe q = {.p = v3_madd(r->o, r->d, h.t), .h = &h};
             q.scale = inf_norm(q.p) + fabs(h.t) * inf_norm(r->d);
             if (csg_keep(c, i, &q, hide)) {
                 out->hits[w++] = h;
+                if (nearest)
+                    tcut = h.t;
                 if (stop && (h.obj->flags & OBJ_OPAQUE))
                     break;
             }
@@ -239,6 +251,7 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
             break;
     }
     out->stop_opaque = stop;
+    out->nearest_only = nearest;
     return out->n - n0;
 }
 

@@ -50,6 +50,12 @@ static Object *csg2(Arena *a, CsgKind k, Object *x, Object *y)
     return csg_new(a, k, kids, 2);
 }
 
+static Object *csg3(Arena *a, CsgKind k, Object *x, Object *y, Object *z)
+{
+    Object *kids[3] = {x, y, z};
+    return csg_new(a, k, kids, 3);
+}
+
 /* The hits of o along the x axis from x = -5 for a ray that skips the
  * visibility flags `skip`, sorted by t, into ts (at most 8); how many. */
 static int skip_hits(Object *o, unsigned skip, double ts[8])
@@ -149,6 +155,64 @@ static void test_stop_opaque(Arena *ar)
           "union: D's two hits, then E's entry");
 }
 
+/* The nearest hit (the first listed of equal ones) of o along (org, dir),
+ * with the list asked for all hits or for the nearest only; false if none. */
+static bool first_nearest(const Object *o, Vec3 org, Vec3 dir, bool nearest_only, Hit *best)
+{
+    Hit buf[8];
+    HitList hl;
+    hitlist_init(&hl, buf, 8);
+    hl.nearest_only = nearest_only;
+    Ray r = {org, dir};
+    object_intersect(o, &r, 1e-6, 1e30, &hl);
+    for (int k = 0; k < hl.n; k++)
+        if (k == 0 || hl.hits[k].t < best->t)
+            *best = hl.hits[k];
+    bool any = hl.n > 0 && hl.nearest_only == nearest_only; /* left as set */
+    hitlist_free(&hl);
+    return any;
+}
+
+/* A list for the nearest hit only (HitList.nearest_only, bvh_nearest's)
+ * gives the same nearest hit, leaf and all, as the full list: seeded
+ * random rays through every kind of node, nested ones too. */
+static void test_nearest_only(Arena *ar)
+{
+    Object *A = sphere_new(ar, v3(-0.5, 0, 0), 1), *B = sphere_new(ar, v3(0.5, 0, 0), 1);
+    Object *C = box_new(ar, v3(-0.3, -2, -0.4), v3(0.3, 0.5, 2));
+    Object *P = plane_new(ar, v3(0, 1, 1), 0.2);
+    Object *nodes[] = {
+        csg2(ar, CSG_UNION, A, B),
+        csg2(ar, CSG_INTERSECTION, A, B),
+        csg3(ar, CSG_DIFFERENCE, csg2(ar, CSG_UNION, A, B), C, P),
+        csg2(ar, CSG_MERGE, csg2(ar, CSG_DIFFERENCE, A, C), B),
+        csg2(ar, CSG_CLIP, csg2(ar, CSG_UNION, A, C), P),
+    };
+    unsigned long long seed = 99;
+    int agree = 0, cases = 0;
+    for (int n = 0; n < 5; n++) {
+        object_prepare(nodes[n]);
+        for (int i = 0; i < 4000; i++) {
+            double v[6];
+            for (int j = 0; j < 6; j++) {
+                seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+                v[j] = (double)(seed >> 11) / 9007199254740992.0 * 4.0 - 2.0;
+            }
+            Vec3 org = v3_scale(v3(v[0], v[1], v[2]), 2.0);
+            Vec3 dir = v3_sub(v3(v[3], v[4], v[5]), org);
+            Hit a = {0}, b = {0};
+            bool ha = first_nearest(nodes[n], org, dir, false, &a);
+            bool hb = first_nearest(nodes[n], org, dir, true, &b);
+            cases += ha;
+            agree += ha == hb && (!ha || (a.t == b.t && a.obj == b.obj && a.face == b.face));
+        }
+    }
+    char msg[96];
+    snprintf(msg, sizeof msg, "nearest-only lists agree on %d of 20000 rays (%d hit)", agree,
+             cases);
+    check(agree == 20000 && cases > 2000, msg);
+}
+
 int main(void)
 {
     Arena ar;
@@ -156,6 +220,7 @@ int main(void)
     Object *A = sphere_new(&ar, v3(-0.5, 0, 0), 1), *B = sphere_new(&ar, v3(0.5, 0, 0), 1);
     test_hidden_children(&ar);
     test_stop_opaque(&ar);
+    test_nearest_only(&ar);
 
     /* union: all four surfaces. */
     Object *u = csg2(&ar, CSG_UNION, A, B);
