@@ -36,8 +36,13 @@ check_PROGRAMS += tests/cgal/exact_polytri
 TESTS += tests/cgal/exact_polytri
 tests_cgal_exact_polytri_SOURCES = tests/cgal/exact_polytri.cpp
 tests_cgal_exact_polytri_LDADD = $(PT_LIBS) -lgmp
+# The world boxes of csg_region.c against exact points of the region.
+check_PROGRAMS += tests/cgal/exact_region
+TESTS += tests/cgal/exact_region
+tests_cgal_exact_region_SOURCES = tests/cgal/exact_region.cpp tests/cgal/exact_roots.h
+tests_cgal_exact_region_LDADD = $(PT_LIBS) -lmpfr -lgmp
 endif
-EXTRA_DIST += tests/cgal/exact_polytri.cpp
+EXTRA_DIST += tests/cgal/exact_polytri.cpp tests/cgal/exact_region.cpp
 
 # Stability scenes (scenes/stability/), against POV-Ray or a ground truth.
 TESTS += tests/csg_stability.sh
