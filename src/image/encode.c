@@ -3,6 +3,7 @@
  * povray 3.7.0.10 on flat ambient-only squares; see tests/unit/test_image.c).
  */
 #include <math.h>
+#include <string.h>
 
 #include "image/image.h"
 
@@ -32,6 +33,7 @@ void image_encoder_init(ImageEncoder *enc, double working_gamma,
     enc->maxval = (1u << bits) - 1u;
     enc->alpha = opt->output_alpha != 0;
     enc->straight = 1;
+    enc->lut_maxval = 0;
 }
 
 static double srgb_encode(double lin)
@@ -77,6 +79,74 @@ unsigned image_quantize(double e, unsigned maxval)
     return q > maxval ? maxval : (unsigned)q;
 }
 
+/* Images with fewer pixels than this are encoded without a table: making
+ * one costs about 14,000 encodings (255 bisections of some 55 steps), the
+ * price of some 4,700 pixels of three samples. */
+#define IMAGE_LUT_MIN_PIXELS 8192
+
+/* Sample value of buffer value v, computed. */
+static unsigned encode_sample(const ImageEncoder *enc, double v)
+{
+    return image_quantize(image_encode_value(enc, v), enc->maxval);
+}
+
+static uint64_t double_bits(double v)
+{
+    uint64_t b;
+    memcpy(&b, &v, sizeof b);
+    return b;
+}
+
+static double bits_double(uint64_t b)
+{
+    double v;
+    memcpy(&v, &b, sizeof v);
+    return v;
+}
+
+/* Each threshold is the least double (their bit patterns order positive
+ * doubles as their values) whose sample is b or more, found by bisection
+ * between the last double below the previous threshold (sample < b - 1)
+ * and 1 (sample maxval).  The samples never decrease as v grows (pow, the
+ * sRGB curve, the float product and the rounding all are monotonic; the
+ * curve's drop of 3e-8 where its pieces meet lies far from any rounding
+ * boundary: 10.31 of 255), so the thresholds give every sample exactly: no
+ * difference over every float in [0, 1] for sRGB files (test_image.c). */
+void image_encoder_tabulate(ImageEncoder *enc, size_t npixels)
+{
+    enc->lut_maxval = 0;
+    if (enc->maxval > IMAGE_LUT_MAX || enc->maxval == 0 || npixels < IMAGE_LUT_MIN_PIXELS)
+        return;
+    if (encode_sample(enc, 0.0) != 0 || encode_sample(enc, 1.0) != enc->maxval)
+        return;
+    uint64_t lo = double_bits(0.0), top = double_bits(1.0);
+    for (unsigned b = 1; b <= enc->maxval; b++) {
+        uint64_t hi = top; /* sample(lo) < b <= sample(hi) */
+        while (hi - lo > 1) {
+            uint64_t mid = lo + (hi - lo) / 2;
+            if (encode_sample(enc, bits_double(mid)) >= b)
+                hi = mid;
+            else
+                lo = mid;
+        }
+        enc->lut[b - 1] = bits_double(hi);
+        lo = hi - 1;
+    }
+    for (unsigned b = enc->maxval + 1; b <= IMAGE_LUT_MAX; b++)
+        enc->lut[b - 1] = INFINITY;
+    enc->lut_maxval = enc->maxval;
+}
+
+/* The number of thresholds at or below v: its sample (0 for NaN). */
+static unsigned lut_sample(const double *lut, double v)
+{
+    unsigned i = 0;
+    for (unsigned step = (IMAGE_LUT_MAX + 1) / 2; step; step >>= 1)
+        if (lut[i + step - 1] <= v)
+            i += step;
+    return i;
+}
+
 void image_encode_pixel(const ImageEncoder *enc, const float px[4],
                         unsigned out[4])
 {
@@ -90,6 +160,11 @@ void image_encode_pixel(const ImageEncoder *enc, const float px[4],
         out[3] = image_quantize(a, enc->maxval);
         if (enc->straight)
             scale = a > 0.0 ? 1.0 / a : 0.0;
+    }
+    if (enc->lut_maxval != 0 && enc->lut_maxval == enc->maxval) {
+        for (int c = 0; c < 3; c++)
+            out[c] = lut_sample(enc->lut, px[c] * scale);
+        return;
     }
     for (int c = 0; c < 3; c++)
         out[c] = image_quantize(image_encode_value(enc, px[c] * scale),

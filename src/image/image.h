@@ -12,9 +12,14 @@
 #ifndef PT_IMAGE_H
 #define PT_IMAGE_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "povtrace.h"
+
+/* Largest maxval (8 bits) given a table of thresholds by
+ * image_encoder_tabulate; deeper samples are always computed. */
+#define IMAGE_LUT_MAX 255
 
 /* How buffer values become file values. */
 typedef struct ImageEncoder {
@@ -23,6 +28,11 @@ typedef struct ImageEncoder {
     unsigned maxval;      /* 255 or 65535 (or 2^bits - 1)                  */
     int alpha;            /* write an alpha channel                        */
     int straight;         /* with alpha: divide colour by alpha first      */
+    /* The maxval lut was made for (0: no table; a writer that changes
+     * maxval afterwards so falls back to computing); lut[b - 1] is the
+     * least buffer value that encodes to b or more (+inf past maxval). */
+    unsigned lut_maxval;
+    double lut[IMAGE_LUT_MAX];
 } ImageEncoder;
 
 /* Fill an encoder from render options; maxval from bits_per_channel
@@ -37,6 +47,14 @@ double image_encode_value(const ImageEncoder *enc, double v);
 /* Quantise an encoded value in [0,1] to 0..maxval, rounding to nearest
  * (POV-Ray 3.7 rounds, it does not dither by default). */
 unsigned image_quantize(double e, unsigned maxval);
+
+/* Tabulate enc's colour encoding when an image of `npixels` pixels makes
+ * it pay (maxval <= IMAGE_LUT_MAX and enough pixels): image_encode_pixel
+ * then finds each sample by a binary search instead of pow, with the same
+ * result (the table holds the exact thresholds of the computed encoding,
+ * found by bisection).  Call after the last change to enc's gammas and
+ * maxval; a later change of maxval disables the table. */
+void image_encoder_tabulate(ImageEncoder *enc, size_t npixels);
 
 /* Encode one RGBA buffer pixel to integer samples out[0..2] (+ out[3]
  * when enc->alpha). */

@@ -162,6 +162,7 @@ static void *encode_for(PtFormat fmt, const float *rgba, int width,
     int wide = enc.maxval > 255;
     if (wide)
         enc.maxval = 65535;
+    image_encoder_tabulate(&enc, npx);
     pix = pt_malloc(npx * (size_t)nch * (wide ? 2 : 1));
     if (!pix)
         return NULL;

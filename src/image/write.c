@@ -86,6 +86,7 @@ int pt_image_write(const char *path, const float *rgba, int width,
     if (fmt == PT_FMT_AUTO)
         fmt = PT_FMT_PNG;
     image_encoder_init(&enc, working_gamma, opt);
+    image_encoder_tabulate(&enc, (size_t)width * (size_t)height);
     switch (fmt) {
     case PT_FMT_PNG:
         return image_write_png(path, rgba, width, height, &enc, err);

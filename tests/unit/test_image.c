@@ -12,6 +12,7 @@
  * over that background, worked out by hand (P' = (1-t)c + tP,
  * A' = (1-t) + tA per face).
  */
+#include <math.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -166,6 +167,79 @@ static void check_alpha(void)
         CHECK(s[0] == 0 && s[3] == 0, "alpha 0 gives %u,%u", s[0], s[3]);
     }
     printf("alpha: %d samples, %d differ from POV-Ray's\n", NA * 11, bad);
+}
+
+/* image_encoder_tabulate's table must give the computed encoding's samples
+ * exactly: at the floats around every threshold, and at seeded random
+ * values (with straight alpha, which makes the buffer values doubles).
+ * Once, over every float in [0, 1] (10^9 values, 25 s a configuration),
+ * no sample differed for sRGB 8-bit with assumed_gamma 1 and 2.2. */
+static void check_lut_config(const char *name, double wg, double fg, int bits, int alpha)
+{
+    PtOptions o;
+    ImageEncoder plain, lut;
+    pt_options_default(&o);
+    o.file_gamma = fg;
+    o.bits_per_channel = bits;
+    o.output_alpha = alpha;
+    image_encoder_init(&plain, wg, &o);
+    image_encoder_init(&lut, wg, &o);
+    image_encoder_tabulate(&lut, 1u << 20);
+    CHECK(lut.lut_maxval == lut.maxval, "%s: no table made", name);
+    int bad = 0, n = 0;
+    /* The floats around each threshold (a buffer without alpha holds
+     * floats): the two below it and the two above. */
+    ImageEncoder nolut = plain, tab = lut;
+    nolut.alpha = tab.alpha = 0;
+    for (unsigned b = 0; b < lut.lut_maxval; b++) {
+        float f = nextafterf(nextafterf((float)lut.lut[b], 0.0f), 0.0f);
+        for (int k = 0; k < 5; k++, f = nextafterf(f, 2.0f)) {
+            float px[4] = {f, f, f, 1.0f};
+            unsigned s1[4], s2[4];
+            image_encode_pixel(&nolut, px, s1);
+            image_encode_pixel(&tab, px, s2);
+            bad += s1[0] != s2[0];
+            n++;
+        }
+    }
+    /* Doubles reach the table through straight alpha: colour / alpha. */
+    unsigned long long x = 0x9e3779b97f4a7c15ull;
+    for (int i = 0; i < 100000; i++) {
+        x = x * 6364136223846793005ull + 1442695040888963407ull;
+        float a = (float)((x >> 40) + 1) / (float)(1u << 24);
+        float c = (float)(x >> 16 & 0xffff) / 52428.0f * a; /* up to 1.25 a */
+        float px[4] = {c, c * 0.5f, c * 0.25f, alpha ? a : 1.0f};
+        unsigned s1[4], s2[4];
+        image_encode_pixel(&plain, px, s1);
+        image_encode_pixel(&lut, px, s2);
+        for (int ch = 0; ch < (alpha ? 4 : 3); ch++)
+            bad += s1[ch] != s2[ch];
+        n++;
+    }
+    CHECK(bad == 0, "%s: %d of %d samples differ through the table", name, bad, n);
+}
+
+static void check_lut(void)
+{
+    check_lut_config("table sRGB", 1.0, 0.0, 8, 0);
+    check_lut_config("table sRGB alpha", 1.0, 0.0, 8, 1);
+    check_lut_config("table assumed_gamma 2.2", 2.2, 0.0, 8, 1);
+    check_lut_config("table File_Gamma 2.2", 1.0, 2.2, 8, 0);
+    check_lut_config("table File_Gamma 1.0", 1.0, 1.0, 8, 1);
+    check_lut_config("table legacy", 0.0, 0.0, 8, 0);
+    check_lut_config("table 5 bits", 1.0, 0.0, 5, 0);
+    /* Too deep or too small: no table. */
+    PtOptions o;
+    ImageEncoder e;
+    pt_options_default(&o);
+    o.bits_per_channel = 16;
+    image_encoder_init(&e, 1.0, &o);
+    image_encoder_tabulate(&e, 1u << 20);
+    CHECK(e.lut_maxval == 0, "16 bits tabulated");
+    o.bits_per_channel = 8;
+    image_encoder_init(&e, 1.0, &o);
+    image_encoder_tabulate(&e, 16);
+    CHECK(e.lut_maxval == 0, "a 4x4 image tabulated");
 }
 
 /* Read a PNG back with libpng; returns malloc'd 16-bit samples. */
@@ -326,6 +400,7 @@ int main(void)
     check_table("assumed_gamma 2.2, sRGB", 2.2, 0.0, 8, WORK22);
     check_table("File_Gamma 1.8 16-bit", 1.0, 1.8, 16, GAMMA18_16);
     check_alpha();
+    check_lut();
     if (!mkdtemp(dir)) {
         printf("FAIL: mkdtemp\n");
         return 1;
