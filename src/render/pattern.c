@@ -28,15 +28,53 @@
 #define GRANITE_FREQ 4.0
 #define GRANITE_CAP 0.5
 
-static double checker_floor(double v)
+/* Magnitude from which every double is an integer (2^52): below it
+ * adding and taking away 2^52 rounds to an integer, and a long long holds
+ * floor's value exactly. */
+#define PATTERN_INT_MIN 4503599627370496.0
+
+/* floor(v) without the libm call (the same double, signed zeros too). */
+static double pattern_floor(double v)
 {
-    double r = nearbyint(v);
-    if (fabs(v - r) <= CHECKER_SNAP_REL * fmax(1.0, fabs(v)))
-        return r;
-    return floor(v);
+    /* At and above 2^52: an integer already, infinite or NaN. */
+    if (!(fabs(v) < PATTERN_INT_MIN))
+        return floor(v);
+    double i = (double)(long long)v; /* truncates */
+    return i > v ? i - 1.0 : i == v ? v : i;
 }
 
-static double wrap01(double v) { return v - floor(v); }
+/* nearbyint(v) in the default rounding mode (to nearest, ties to even)
+ * without the libm call: below 2^52, v + 2^52 - 2^52 rounds so exactly;
+ * the result has v's sign, as nearbyint's has. */
+static double pattern_round(double v)
+{
+    if (!(fabs(v) < PATTERN_INT_MIN))
+        return nearbyint(v);
+    double a = (fabs(v) + PATTERN_INT_MIN) - PATTERN_INT_MIN;
+    return copysign(a, v);
+}
+
+static double checker_floor(double v)
+{
+    double r = pattern_round(v);
+    double a = fabs(v);
+    if (fabs(v - r) <= CHECKER_SNAP_REL * (a > 1.0 ? a : 1.0))
+        return r;
+    return pattern_floor(v);
+}
+
+/* Is the integer s odd?  (fmod(|s|, 2) == 1: false for NaN and infinities.) */
+static bool checker_odd(double s)
+{
+    if (fabs(s) < PATTERN_INT_MIN)
+        return (long long)s % 2 != 0;
+    return fmod(fabs(s), 2.0) == 1.0;
+}
+
+static double wrap01(double v)
+{
+    return v - pattern_floor(v);
+}
 
 double pattern_raw(const Pigment *pg, Vec3 p)
 {
@@ -47,7 +85,7 @@ double pattern_raw(const Pigment *pg, Vec3 p)
          * the frequency/phase step; exactly 1 stays 1 (the top face of a box
          * ending at the pattern's period shows the last map entry). */
         double d = v3_dot(p, pg->axis);
-        return d > 1.0 ? fmod(d, 1.0) : d;
+        return d > 1.0 ? wrap01(d) : d; /* fmod(d, 1): exact for d > 0 */
     }
     case PAT_MARBLE: return p.x; /* triangle wave by default */
     case PAT_WOOD: return sqrt(p.x * p.x + p.y * p.y); /* cylinders about z */
@@ -242,7 +280,7 @@ Colour pattern_pigment_eval(const Pigment *pg, Vec3 p)
         if (t->amount.x != 0.0 || t->amount.y != 0.0 || t->amount.z != 0.0)
             q = v3_add(p, pattern_turbulence(t, p));
         double s = checker_floor(q.x) + checker_floor(q.y) + checker_floor(q.z);
-        int odd = fmod(fabs(s), 2.0) == 1.0;
+        int odd = checker_odd(s);
         const Pigment *next = pg->sub[odd];
         if (!next)
             return pigment_default.colour;

@@ -251,9 +251,73 @@ static void test_atmos(void)
     scene_free(s);
 }
 
+/* The checker's cell rule as the manual states it, with libm: the cube
+ * of floor(x) + floor(y) + floor(z), a coordinate within CHECKER_SNAP_REL
+ * (1e-9) relative of an integer taken as on it. */
+static int checker_ref(Vec3 p)
+{
+    const double c[3] = {p.x, p.y, p.z};
+    double s = 0.0;
+    for (int i = 0; i < 3; i++) {
+        double r = nearbyint(c[i]);
+        s += fabs(c[i] - r) <= 1e-9 * fmax(1.0, fabs(c[i])) ? r : floor(c[i]);
+    }
+    return fmod(fabs(s), 2.0) == 1.0;
+}
+
+/* pattern.c's checker takes no libm calls (floor, nearbyint and fmod done
+ * inline): the same cells as checker_ref at seeded random points of every
+ * size, at and next to integers and half-integers, and at huge values. */
+static void test_checker(void)
+{
+    Pigment even = {.kind = PIG_SOLID, .colour = {0, 0, 0, 0, 0}};
+    Pigment odd = {.kind = PIG_SOLID, .colour = {1, 1, 1, 0, 0}};
+    Pigment ck = {.kind = PIG_CHECKER, .sub = {&even, &odd}};
+    unsigned long long x = 12345;
+    int bad = 0, n = 0;
+    for (int i = 0; i < 200000; i++) {
+        double c[3];
+        for (int k = 0; k < 3; k++) {
+            x = x * 6364136223846793005ull + 1442695040888963407ull;
+            double u = (double)(x >> 11) / 9007199254740992.0; /* [0, 1) */
+            double scale = ldexp(1.0, (int)(x >> 3 & 63) - 8); /* 2^-8 .. 2^55 */
+            double v = (u - 0.5) * scale;
+            /* Integers, half-integers, the doubles next to an integer, and
+             * points about the snapping distance from one. */
+            int kind = (int)(x >> 9 & 7);
+            if (kind == 0)
+                v = nearbyint(v);
+            else if (kind == 1)
+                v = nearbyint(v) + 0.5;
+            else if (kind == 2)
+                v = nextafter(nearbyint(v), INFINITY);
+            else if (kind == 3)
+                v = nextafter(nearbyint(v), -INFINITY);
+            else if (kind == 4)
+                v = nearbyint(v) + (u - 0.5) * 2e-9;
+            c[k] = v;
+        }
+        Vec3 p = v3(c[0], c[1], c[2]);
+        int want = checker_ref(p);
+        int got = pattern_pigment_eval(&ck, p).r == 1.0;
+        bad += got != want;
+        n++;
+    }
+    const double special[] = {0.0, -0.0, 1e300, -1e300, 9007199254740993.0, -4503599627370497.0};
+    for (int i = 0; i < 6; i++) {
+        Vec3 p = v3(special[i], 0.5, -0.5);
+        bad += (pattern_pigment_eval(&ck, p).r == 1.0) != checker_ref(p);
+        n++;
+    }
+    if (bad)
+        printf("  checker: %d of %d points in the other cell\n", bad, n);
+    check(bad == 0, "checker cells as floor/nearbyint/fmod give them");
+}
+
 int main(void)
 {
     test_patterns();
+    test_checker();
     test_agate();
     test_maps();
     test_noise();
