@@ -225,11 +225,13 @@ def write_tables(hashes, data, vdata, worst, vworst):
     table("noise_perm1", "uint16_t", perm1, 16)
     table("noise_perm2", "uint16_t", perm2, 16)
     table("noise_label", "uint8_t", label, 20)
-    # Per label: value, gradient of the noise; then value, gradient of each
-    # vector noise component.
+    # Per label, four groups: the values, the gradients' x, y and z; in
+    # each the vector noise's three components, then the noise (noise.c
+    # works a corner's components side by side).
     o.write("static const double noise_data[256][16] = {\n")
     for d, vd in zip(data, vdata):
-        o.write("    {%s},\n" % ", ".join("%.17g" % x for x in d + vd))
+        row = [(vd[4 * k + j] if k < 3 else d[j]) for j in range(4) for k in range(4)]
+        o.write("    {%s},\n" % ", ".join("%.17g" % x for x in row))
     o.write("};\n")
 
 

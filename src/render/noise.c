@@ -35,10 +35,13 @@
  * hash's XOR structure appears for k + 10000). */
 #define NOISE_OFFSET 10000
 
-/* Offsets of the noise's and the vector components' (V, Gx, Gy, Gz) in a
- * row of noise_data. */
-#define DATA_NOISE 0
-#define DATA_VECTOR 4
+/* A row of noise_data holds four groups of NOISE_LANES numbers: the
+ * values V, then the gradients' Gx, Gy and Gz; lanes 0-2 of each group
+ * are the vector noise's components, lane NOISE_LANE_SCALAR the noise's.
+ * The vector noise works a corner's lanes side by side (one SIMD
+ * operation for two or four of them, each lane's arithmetic unchanged). */
+#define NOISE_LANES 4
+#define NOISE_LANE_SCALAR 3
 
 /* The cell of p and the s-curve weights of its corners: cell indices
  * hashed-ready (offset, masked), fractions t in [0, 1). */
@@ -81,12 +84,11 @@ static void cell_find(Vec3 p, Cell *c)
     }
 }
 
-/* Sum over the corners of weight times (V + G . d) for `n` groups of four
- * numbers starting at column `first` of each corner's row; out[n]. */
-static void cell_blend(const Cell *c, int first, int n, double *out)
+/* Sum over the corners of cell c of weight times (V + G . d) in lane
+ * NOISE_LANE_SCALAR: the noise, unclamped. */
+static double cell_blend_scalar(const Cell *c)
 {
-    for (int k = 0; k < n; k++)
-        out[k] = 0.0;
+    double out = 0.0;
     for (int di = 0; di < 2; di++) {
         int X = noise_perm1[(c->x + di) & NOISE_MASK];
         double wx = di ? c->w1[0] : c->w0[0], dx = c->t[0] - di;
@@ -94,32 +96,55 @@ static void cell_blend(const Cell *c, int first, int n, double *out)
             int XY = noise_perm2[X ^ ((c->y + dj) & NOISE_MASK)];
             double wxy = wx * (dj ? c->w1[1] : c->w0[1]), dy = c->t[1] - dj;
             for (int dk = 0; dk < 2; dk++) {
-                const double *row = noise_data[noise_label[XY ^ ((c->z + dk) & NOISE_MASK)]];
+                const double *e =
+                    noise_data[noise_label[XY ^ ((c->z + dk) & NOISE_MASK)]] + NOISE_LANE_SCALAR;
                 double w = wxy * (dk ? c->w1[2] : c->w0[2]), dz = c->t[2] - dk;
-                for (int k = 0; k < n; k++) {
-                    const double *e = row + first + 4 * k;
-                    out[k] += w * (e[0] + e[1] * dx + e[2] * dy + e[3] * dz);
-                }
+                out += w * (e[0] + e[NOISE_LANES] * dx + e[2 * NOISE_LANES] * dy +
+                            e[3 * NOISE_LANES] * dz);
             }
         }
     }
+    return out;
+}
+
+/* The same sum in every lane: out[0..2] the vector noise (out[3] the
+ * noise, computed alongside as it costs nothing more in SIMD). */
+static void cell_blend_lanes(const Cell *c, double out[NOISE_LANES])
+{
+    double acc[NOISE_LANES] = {0.0, 0.0, 0.0, 0.0};
+    for (int di = 0; di < 2; di++) {
+        int X = noise_perm1[(c->x + di) & NOISE_MASK];
+        double wx = di ? c->w1[0] : c->w0[0], dx = c->t[0] - di;
+        for (int dj = 0; dj < 2; dj++) {
+            int XY = noise_perm2[X ^ ((c->y + dj) & NOISE_MASK)];
+            double wxy = wx * (dj ? c->w1[1] : c->w0[1]), dy = c->t[1] - dj;
+            for (int dk = 0; dk < 2; dk++) {
+                const double *e = noise_data[noise_label[XY ^ ((c->z + dk) & NOISE_MASK)]];
+                double w = wxy * (dk ? c->w1[2] : c->w0[2]), dz = c->t[2] - dk;
+                for (int k = 0; k < NOISE_LANES; k++)
+                    acc[k] += w * (e[k] + e[NOISE_LANES + k] * dx + e[2 * NOISE_LANES + k] * dy +
+                                   e[3 * NOISE_LANES + k] * dz);
+            }
+        }
+    }
+    for (int k = 0; k < NOISE_LANES; k++)
+        out[k] = acc[k];
 }
 
 double pattern_noise(Vec3 p)
 {
     Cell c;
-    double n;
     cell_find(p, &c);
-    cell_blend(&c, DATA_NOISE, 1, &n);
+    double n = cell_blend_scalar(&c);
     return n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
 }
 
 Vec3 pattern_noise_vector(Vec3 p)
 {
     Cell c;
-    double v[3];
+    double v[NOISE_LANES];
     cell_find(p, &c);
-    cell_blend(&c, DATA_VECTOR, 3, v);
+    cell_blend_lanes(&c, v);
     return v3(v[0], v[1], v[2]);
 }
 
