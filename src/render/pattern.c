@@ -120,7 +120,13 @@ double pattern_raw(const Pigment *pg, Vec3 p)
         return sum;
     }
     case PAT_AGATE: {
-        double u = AGATE_FREQ * p.z + AGATE_TURB_SCALE * (double)(float)pg->agate_turb * pattern_agate_turbulence(p);
+        /* agate_turb 0 adds a zero: the turbulence is not worked out (the
+         * noise is finite, so the sum is 1.1 z but for the sign of a
+         * zero, which neither sin(0) + 1 nor pow sees). */
+        double turb = (double)(float)pg->agate_turb;
+        double u = AGATE_FREQ * p.z;
+        if (turb != 0.0)
+            u += AGATE_TURB_SCALE * turb * pattern_agate_turbulence(p);
         return pow(0.5 * (1.0 + sin(2.0 * M_PI * u)), AGATE_POWER);
     }
     }
