@@ -129,11 +129,9 @@ Rgb atmos_fog(const Scene *s, const Ray *r, double t, Rgb col, double *trans)
         if (f->distance <= 0.0) /* the manual: distance 0 means no fog */
             continue;
         double depth = fog_depth(f, r, t);
-        double b = exp(-depth / f->distance);
-        if (isfinite(t) && fog_turbulent(f)) {
+        if (isfinite(t) && fog_turbulent(f))
             depth *= fog_turbulence(f, r, t, exp(-t / f->distance));
-            b = exp(-depth / f->distance);
-        }
+        double b = exp(-depth / f->distance);
         if (b < f->colour.t)
             b = f->colour.t;
         Rgb fc = colour_rgb(f->colour);
