@@ -22,6 +22,7 @@
  * tests/unit/test_noise.c compares against a separate table of values
  * POV-Ray printed (tests/unit/noise_povray.inc). */
 #include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "render/pattern.h"
@@ -34,6 +35,28 @@
 /* Offset added to the cell coordinates before hashing (measured: the
  * hash's XOR structure appears for k + 10000). */
 #define NOISE_OFFSET 10000
+
+/* Functions compiled for AVX2 and for the baseline, the one to run chosen
+ * when the program loads (GCC's target_clones, on x86-64 with ifunc
+ * support); elsewhere compiled once. */
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__has_attribute)
+#if __has_attribute(target_clones) && defined(__gnu_linux__)
+#define NOISE_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+#endif
+#ifndef NOISE_SIMD_CLONES
+#define NOISE_SIMD_CLONES
+#endif
+
+/* noise_points_avx2, for the octaves of the scalar turbulence: with GCC
+ * or Clang on x86-64 (AVX2 intrinsics, target attribute, and the run-time
+ * test __builtin_cpu_supports). */
+#if defined(__GNUC__) && defined(__x86_64__)
+#define NOISE_AVX2 1
+#include <immintrin.h>
+#else
+#define NOISE_AVX2 0
+#endif
 
 /* A row of noise_data holds four groups of NOISE_LANES numbers: the
  * values V, then the gradients' Gx, Gy and Gz; lanes 0-2 of each group
@@ -71,7 +94,7 @@ static int cell_axis(double v, double *t)
     return (int)((i + NOISE_OFFSET) & NOISE_MASK);
 }
 
-static void cell_find(Vec3 p, Cell *c)
+static inline __attribute__((always_inline)) void cell_find(Vec3 p, Cell *c)
 {
     c->x = cell_axis(p.x, &c->t[0]);
     c->y = cell_axis(p.y, &c->t[1]);
@@ -109,7 +132,8 @@ static double cell_blend_scalar(const Cell *c)
 
 /* The same sum in every lane: out[0..2] the vector noise (out[3] the
  * noise, computed alongside as it costs nothing more in SIMD). */
-static void cell_blend_lanes(const Cell *c, double out[NOISE_LANES])
+static inline __attribute__((always_inline)) void cell_blend_lanes(const Cell *c,
+                                                                   double out[NOISE_LANES])
 {
     double acc[NOISE_LANES] = {0.0, 0.0, 0.0, 0.0};
     for (int di = 0; di < 2; di++) {
@@ -131,15 +155,132 @@ static void cell_blend_lanes(const Cell *c, double out[NOISE_LANES])
         out[k] = acc[k];
 }
 
+#if NOISE_AVX2
+/* pattern_noise at the four points f[l] p, unless a coordinate is not
+ * below NOISE_FAST_FLOOR_MAX in magnitude (false: nothing written).  Lane
+ * l's arithmetic is cell_find's, cell_blend_scalar's and the clamp's at
+ * that point, in the same order, so every bit is the same: floor exact
+ * (vroundpd), t = v - floor(v), the cell index (floor + NOISE_OFFSET) mod
+ * NOISE_SIZE from the exact remainder of floor by NOISE_SIZE, and the
+ * tables read by gathers of the aligned 32-bit words holding each entry
+ * (never past a table's end). */
+__attribute__((target("avx2"))) static bool noise_points_avx2(Vec3 p, const double *f, double *out)
+{
+    const __m256d fv = _mm256_loadu_pd(f);
+    const __m256d coord[3] = {_mm256_mul_pd(_mm256_set1_pd(p.x), fv),
+                              _mm256_mul_pd(_mm256_set1_pd(p.y), fv),
+                              _mm256_mul_pd(_mm256_set1_pd(p.z), fv)};
+    const __m256d sign = _mm256_set1_pd(-0.0), big = _mm256_set1_pd(NOISE_FAST_FLOOR_MAX);
+    __m256d ok = _mm256_set1_pd(0.0);
+    ok = _mm256_cmp_pd(ok, ok, _CMP_EQ_OQ); /* all ones */
+    for (int a = 0; a < 3; a++)
+        ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_andnot_pd(sign, coord[a]), big, _CMP_LT_OQ));
+    if (_mm256_movemask_pd(ok) != 0xf)
+        return false;
+    const __m256d size = _mm256_set1_pd(NOISE_SIZE), inv_size = _mm256_set1_pd(1.0 / NOISE_SIZE);
+    const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0), three = _mm256_set1_pd(3.0);
+    const __m128i offset = _mm_set1_epi32(NOISE_OFFSET), mask = _mm_set1_epi32(NOISE_MASK),
+                  m16 = _mm_set1_epi32(0xffff), m8 = _mm_set1_epi32(0xff), ione = _mm_set1_epi32(1);
+    __m256d t[3], w0[3], w1[3];
+    __m128i c[3];
+    for (int a = 0; a < 3; a++) {
+        __m256d v = coord[a];
+        __m256d f = _mm256_floor_pd(v);
+        t[a] = _mm256_sub_pd(v, f);
+        __m256d q = _mm256_floor_pd(_mm256_mul_pd(f, inv_size));
+        __m128i r = _mm256_cvttpd_epi32(_mm256_sub_pd(f, _mm256_mul_pd(q, size)));
+        c[a] = _mm_and_si128(_mm_add_epi32(r, offset), mask);
+        __m256d s = _mm256_mul_pd(_mm256_mul_pd(t[a], t[a]),
+                                  _mm256_sub_pd(three, _mm256_mul_pd(two, t[a])));
+        w0[a] = _mm256_sub_pd(one, s);
+        w1[a] = s;
+    }
+    __m256d acc = _mm256_setzero_pd();
+    const double *data = &noise_data[0][NOISE_LANE_SCALAR];
+    for (int di = 0; di < 2; di++) {
+        __m128i ix = _mm_and_si128(_mm_add_epi32(c[0], _mm_set1_epi32(di)), mask);
+        /* noise_perm1[ix]: the word ix / 2, its upper half for odd ix. */
+        __m128i word = _mm_i32gather_epi32((const int *)noise_perm1, _mm_srli_epi32(ix, 1), 4);
+        __m128i X =
+            _mm_and_si128(_mm_srlv_epi32(word, _mm_slli_epi32(_mm_and_si128(ix, ione), 4)), m16);
+        __m256d wx = di ? w1[0] : w0[0];
+        __m256d dx = di ? _mm256_sub_pd(t[0], one) : t[0];
+        for (int dj = 0; dj < 2; dj++) {
+            __m128i iy =
+                _mm_xor_si128(X, _mm_and_si128(_mm_add_epi32(c[1], _mm_set1_epi32(dj)), mask));
+            word = _mm_i32gather_epi32((const int *)noise_perm2, _mm_srli_epi32(iy, 1), 4);
+            __m128i XY = _mm_and_si128(
+                _mm_srlv_epi32(word, _mm_slli_epi32(_mm_and_si128(iy, ione), 4)), m16);
+            __m256d wxy = _mm256_mul_pd(wx, dj ? w1[1] : w0[1]);
+            __m256d dy = dj ? _mm256_sub_pd(t[1], one) : t[1];
+            for (int dk = 0; dk < 2; dk++) {
+                __m128i iz =
+                    _mm_xor_si128(XY, _mm_and_si128(_mm_add_epi32(c[2], _mm_set1_epi32(dk)), mask));
+                /* noise_label[iz]: byte iz % 4 of the word iz / 4. */
+                word = _mm_i32gather_epi32((const int *)noise_label, _mm_srli_epi32(iz, 2), 4);
+                __m128i L = _mm_and_si128(
+                    _mm_srlv_epi32(word, _mm_slli_epi32(_mm_and_si128(iz, _mm_set1_epi32(3)), 3)),
+                    m8);
+                __m128i row = _mm_slli_epi32(L, 4); /* 16 doubles a row */
+                __m256d e0 = _mm256_i32gather_pd(data, row, 8);
+                __m256d e1 = _mm256_i32gather_pd(data + NOISE_LANES, row, 8);
+                __m256d e2 = _mm256_i32gather_pd(data + 2 * NOISE_LANES, row, 8);
+                __m256d e3 = _mm256_i32gather_pd(data + 3 * NOISE_LANES, row, 8);
+                __m256d w = _mm256_mul_pd(wxy, dk ? w1[2] : w0[2]);
+                __m256d dz = dk ? _mm256_sub_pd(t[2], one) : t[2];
+                __m256d e = _mm256_add_pd(e0, _mm256_mul_pd(e1, dx));
+                e = _mm256_add_pd(e, _mm256_mul_pd(e2, dy));
+                e = _mm256_add_pd(e, _mm256_mul_pd(e3, dz));
+                acc = _mm256_add_pd(acc, _mm256_mul_pd(w, e));
+            }
+        }
+    }
+    /* n < 0 ? 0 : n > 1 ? 1 : n, signed zeros and NaN kept. */
+    const __m256d zero = _mm256_setzero_pd();
+    acc = _mm256_blendv_pd(acc, zero, _mm256_cmp_pd(acc, zero, _CMP_LT_OQ));
+    acc = _mm256_blendv_pd(acc, one, _mm256_cmp_pd(acc, one, _CMP_GT_OQ));
+    _mm256_storeu_pd(out, acc);
+    return true;
+}
+#endif
+
+static double noise_clamp(double n)
+{
+    return n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
+}
+
+void pattern_noise_scaled(Vec3 p, const double *f, int n, double *out)
+{
+    int i = 0;
+#if NOISE_AVX2
+    /* Two or more left: four at a time on a processor with AVX2 (spare
+     * lanes repeat the first); one left, or a coordinate too large for the
+     * fast floor: one at a time. */
+    if (n >= 2 && __builtin_cpu_supports("avx2")) {
+        for (; n - i >= 2; i += 4) {
+            double fl[4], v[4];
+            int k = n - i < 4 ? n - i : 4;
+            for (int l = 0; l < 4; l++)
+                fl[l] = f[i + (l < k ? l : 0)];
+            if (!noise_points_avx2(p, fl, v))
+                break;
+            for (int l = 0; l < k; l++)
+                out[i + l] = v[l];
+        }
+    }
+#endif
+    for (; i < n; i++)
+        out[i] = pattern_noise(v3_scale(p, f[i]));
+}
+
 double pattern_noise(Vec3 p)
 {
     Cell c;
     cell_find(p, &c);
-    double n = cell_blend_scalar(&c);
-    return n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
+    return noise_clamp(cell_blend_scalar(&c));
 }
 
-Vec3 pattern_noise_vector(Vec3 p)
+NOISE_SIMD_CLONES Vec3 pattern_noise_vector(Vec3 p)
 {
     Cell c;
     double v[NOISE_LANES];
@@ -180,17 +321,36 @@ Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
 #define TURB_CLAMP_LO 0.25
 #define TURB_CLAMP_HI 0.75
 
+/* Most octaves the scalar turbulence works out at once; more are taken in
+ * turns of this many. */
+#define TURB_BATCH 8
+
 double pattern_turbulence_scalar(const Turbulence *t, Vec3 p)
 {
-    double n = pattern_noise(p);
-    double sum = n < TURB_CLAMP_LO ? TURB_CLAMP_LO : n > TURB_CLAMP_HI ? TURB_CLAMP_HI : n;
-    double w = 1.0, f = 1.0, wsum = 1.0;
+    double sum = 0.0, w = 1.0, f = 1.0, wsum = 1.0;
     double omega = (float)t->omega, lambda = (float)t->lambda;
-    for (int i = 1; i < t->octaves; i++) {
-        w *= omega;
-        f *= lambda;
-        sum += w * pattern_noise(v3_scale(p, f));
-        wsum += w;
+    int octaves = t->octaves > 1 ? t->octaves : 1;
+    for (int i = 0; i < octaves; i += TURB_BATCH) {
+        int k = octaves - i < TURB_BATCH ? octaves - i : TURB_BATCH;
+        double fs[TURB_BATCH], n[TURB_BATCH];
+        for (int l = 0; l < k; l++) {
+            if (i + l > 0)
+                f *= lambda;
+            fs[l] = f;
+        }
+        pattern_noise_scaled(p, fs, k, n);
+        int l = 0;
+        if (i == 0) {
+            sum = n[0] < TURB_CLAMP_LO   ? TURB_CLAMP_LO
+                  : n[0] > TURB_CLAMP_HI ? TURB_CLAMP_HI
+                                         : n[0];
+            l = 1;
+        }
+        for (; l < k; l++) {
+            w *= omega;
+            sum += w * n[l];
+            wsum += w;
+        }
     }
     return 2.0 * (sum - TURB_CLAMP_LO * wsum);
 }

@@ -111,10 +111,12 @@ double pattern_raw(const Pigment *pg, Vec3 p)
          * GRANITE_OCTAVES octaves of min(|2 n - 1|, 1/2) / 2^i, n the noise
          * at GRANITE_FREQ 2^i p (the cap at 1/2 is POV-Ray's: without it
          * a quarter of the points are off by up to .05). */
-        double sum = 0.0, f = GRANITE_FREQ, w = 1.0;
+        double fs[GRANITE_OCTAVES], n[GRANITE_OCTAVES], sum = 0.0, f = GRANITE_FREQ, w = 1.0;
+        for (int i = 0; i < GRANITE_OCTAVES; i++, f *= 2.0)
+            fs[i] = f;
+        pattern_noise_scaled(p, fs, GRANITE_OCTAVES, n);
         for (int i = 0; i < GRANITE_OCTAVES; i++) {
-            sum += w * fmin(fabs(2.0 * pattern_noise(v3_scale(p, f)) - 1.0), GRANITE_CAP);
-            f *= 2.0;
+            sum += w * fmin(fabs(2.0 * n[i] - 1.0), GRANITE_CAP);
             w *= 0.5;
         }
         return sum;
