@@ -156,15 +156,18 @@ static inline __attribute__((always_inline)) void cell_blend_lanes(const Cell *c
 }
 
 #if NOISE_AVX2
-/* pattern_noise at the four points f[l] p, unless a coordinate is not
- * below NOISE_FAST_FLOOR_MAX in magnitude (false: nothing written).  Lane
- * l's arithmetic is cell_find's, cell_blend_scalar's and the clamp's at
- * that point, in the same order, so every bit is the same: floor exact
- * (vroundpd), t = v - floor(v), the cell index (floor + NOISE_OFFSET) mod
- * NOISE_SIZE from the exact remainder of floor by NOISE_SIZE, and the
- * tables read by gathers of the aligned 32-bit words holding each entry
- * (never past a table's end). */
-__attribute__((target("avx2"))) static bool noise_points_avx2(Vec3 p, const double *f, double *out)
+/* The corner sums at the four points f[l] p in lanes first .. first +
+ * ncomp - 1 of the rows (acc[k] lane l: lane first + k at point l),
+ * unless a coordinate is not below NOISE_FAST_FLOOR_MAX in magnitude
+ * (false: nothing written).  Lane l's arithmetic is cell_find's and
+ * cell_blend_scalar's (or cell_blend_lanes') at that point, in the same
+ * order, so every bit is the same: floor exact (vroundpd), t = v -
+ * floor(v), the cell index (floor + NOISE_OFFSET) mod NOISE_SIZE from the
+ * exact remainder of floor by NOISE_SIZE, and the tables read by gathers
+ * of the aligned 32-bit words holding each entry (never past a table's
+ * end). */
+__attribute__((target("avx2"))) static inline __attribute__((always_inline)) bool
+noise_batch_avx2(Vec3 p, const double *f, int first, int ncomp, __m256d acc[3])
 {
     const __m256d fv = _mm256_loadu_pd(f);
     const __m256d coord[3] = {_mm256_mul_pd(_mm256_set1_pd(p.x), fv),
@@ -195,8 +198,8 @@ __attribute__((target("avx2"))) static bool noise_points_avx2(Vec3 p, const doub
         w0[a] = _mm256_sub_pd(one, s);
         w1[a] = s;
     }
-    __m256d acc = _mm256_setzero_pd();
-    const double *data = &noise_data[0][NOISE_LANE_SCALAR];
+    for (int k = 0; k < ncomp; k++)
+        acc[k] = _mm256_setzero_pd();
     for (int di = 0; di < 2; di++) {
         __m128i ix = _mm_and_si128(_mm_add_epi32(c[0], _mm_set1_epi32(di)), mask);
         /* noise_perm1[ix]: the word ix / 2, its upper half for odd ix. */
@@ -222,24 +225,49 @@ __attribute__((target("avx2"))) static bool noise_points_avx2(Vec3 p, const doub
                     _mm_srlv_epi32(word, _mm_slli_epi32(_mm_and_si128(iz, _mm_set1_epi32(3)), 3)),
                     m8);
                 __m128i row = _mm_slli_epi32(L, 4); /* 16 doubles a row */
-                __m256d e0 = _mm256_i32gather_pd(data, row, 8);
-                __m256d e1 = _mm256_i32gather_pd(data + NOISE_LANES, row, 8);
-                __m256d e2 = _mm256_i32gather_pd(data + 2 * NOISE_LANES, row, 8);
-                __m256d e3 = _mm256_i32gather_pd(data + 3 * NOISE_LANES, row, 8);
                 __m256d w = _mm256_mul_pd(wxy, dk ? w1[2] : w0[2]);
                 __m256d dz = dk ? _mm256_sub_pd(t[2], one) : t[2];
-                __m256d e = _mm256_add_pd(e0, _mm256_mul_pd(e1, dx));
-                e = _mm256_add_pd(e, _mm256_mul_pd(e2, dy));
-                e = _mm256_add_pd(e, _mm256_mul_pd(e3, dz));
-                acc = _mm256_add_pd(acc, _mm256_mul_pd(w, e));
+                for (int k = 0; k < ncomp; k++) {
+                    const double *data = &noise_data[0][first + k];
+                    __m256d e0 = _mm256_i32gather_pd(data, row, 8);
+                    __m256d e1 = _mm256_i32gather_pd(data + NOISE_LANES, row, 8);
+                    __m256d e2 = _mm256_i32gather_pd(data + 2 * NOISE_LANES, row, 8);
+                    __m256d e3 = _mm256_i32gather_pd(data + 3 * NOISE_LANES, row, 8);
+                    __m256d e = _mm256_add_pd(e0, _mm256_mul_pd(e1, dx));
+                    e = _mm256_add_pd(e, _mm256_mul_pd(e2, dy));
+                    e = _mm256_add_pd(e, _mm256_mul_pd(e3, dz));
+                    acc[k] = _mm256_add_pd(acc[k], _mm256_mul_pd(w, e));
+                }
             }
         }
     }
+    return true;
+}
+
+/* pattern_noise at the four points f[l] p (out[l]), or false. */
+__attribute__((target("avx2"))) static bool noise_points_avx2(Vec3 p, const double *f, double *out)
+{
+    __m256d acc[3];
+    if (!noise_batch_avx2(p, f, NOISE_LANE_SCALAR, 1, acc))
+        return false;
     /* n < 0 ? 0 : n > 1 ? 1 : n, signed zeros and NaN kept. */
-    const __m256d zero = _mm256_setzero_pd();
-    acc = _mm256_blendv_pd(acc, zero, _mm256_cmp_pd(acc, zero, _CMP_LT_OQ));
-    acc = _mm256_blendv_pd(acc, one, _mm256_cmp_pd(acc, one, _CMP_GT_OQ));
-    _mm256_storeu_pd(out, acc);
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    __m256d n = _mm256_blendv_pd(acc[0], zero, _mm256_cmp_pd(acc[0], zero, _CMP_LT_OQ));
+    n = _mm256_blendv_pd(n, one, _mm256_cmp_pd(n, one, _CMP_GT_OQ));
+    _mm256_storeu_pd(out, n);
+    return true;
+}
+
+/* pattern_noise_vector at the four points f[l] p (component k of point l
+ * in out[k][l]), or false. */
+__attribute__((target("avx2"))) static bool noise_vector_points_avx2(Vec3 p, const double *f,
+                                                                     double out[3][4])
+{
+    __m256d acc[3];
+    if (!noise_batch_avx2(p, f, 0, 3, acc))
+        return false;
+    for (int k = 0; k < 3; k++)
+        _mm256_storeu_pd(out[k], acc[k]);
     return true;
 }
 #endif
@@ -273,6 +301,28 @@ void pattern_noise_scaled(Vec3 p, const double *f, int n, double *out)
         out[i] = pattern_noise(v3_scale(p, f[i]));
 }
 
+/* out[i] = pattern_noise_vector(f[i] p) for i < n, as pattern_noise_scaled. */
+static void noise_vector_scaled(Vec3 p, const double *f, int n, Vec3 *out)
+{
+    int i = 0;
+#if NOISE_AVX2
+    if (n >= 2 && __builtin_cpu_supports("avx2")) {
+        for (; n - i >= 2; i += 4) {
+            double fl[4], v[3][4];
+            int k = n - i < 4 ? n - i : 4;
+            for (int l = 0; l < 4; l++)
+                fl[l] = f[i + (l < k ? l : 0)];
+            if (!noise_vector_points_avx2(p, fl, v))
+                break;
+            for (int l = 0; l < k; l++)
+                out[i + l] = v3(v[0][l], v[1][l], v[2][l]);
+        }
+    }
+#endif
+    for (; i < n; i++)
+        out[i] = pattern_noise_vector(v3_scale(p, f[i]));
+}
+
 double pattern_noise(Vec3 p)
 {
     Cell c;
@@ -289,6 +339,10 @@ NOISE_SIMD_CLONES Vec3 pattern_noise_vector(Vec3 p)
     return v3(v[0], v[1], v[2]);
 }
 
+/* Most octaves a turbulence works out at once; more are taken in turns of
+ * this many. */
+#define TURB_BATCH 8
+
 /* The sum over t->octaves of omega^i noise_vector(lambda^i p), times
  * t->amount.  Measured against vturbulence and a gradient pattern with
  * turbulence: omega and lambda are used at single precision (lambda 2.1
@@ -299,10 +353,19 @@ Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
     Vec3 sum = v3(0, 0, 0);
     double w = 1.0, f = 1.0;
     double omega = (float)t->omega, lambda = (float)t->lambda;
-    for (int i = 0; i < t->octaves; i++) {
-        sum = v3_madd(sum, pattern_noise_vector(v3_scale(p, f)), w);
-        w *= omega;
-        f *= lambda;
+    for (int i = 0; i < t->octaves; i += TURB_BATCH) {
+        int k = t->octaves - i < TURB_BATCH ? t->octaves - i : TURB_BATCH;
+        double fs[TURB_BATCH];
+        Vec3 n[TURB_BATCH];
+        for (int l = 0; l < k; l++) {
+            fs[l] = f;
+            f *= lambda;
+        }
+        noise_vector_scaled(p, fs, k, n);
+        for (int l = 0; l < k; l++) {
+            sum = v3_madd(sum, n[l], w);
+            w *= omega;
+        }
     }
     return v3(sum.x * t->amount.x, sum.y * t->amount.y, sum.z * t->amount.z);
 }
@@ -320,10 +383,6 @@ Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
  * at single precision, as in pattern_turbulence. */
 #define TURB_CLAMP_LO 0.25
 #define TURB_CLAMP_HI 0.75
-
-/* Most octaves the scalar turbulence works out at once; more are taken in
- * turns of this many. */
-#define TURB_BATCH 8
 
 double pattern_turbulence_scalar(const Turbulence *t, Vec3 p)
 {

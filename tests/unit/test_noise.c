@@ -118,8 +118,8 @@ static void test_structure(void)
  * processor has it) must give pattern_noise's every bit: seeded random
  * points of every size (to past the fast floor's 1e15, where it goes one
  * at a time), the octave scales of granite and of turbulence, n from 1 to
- * 9.  Also the scalar turbulence against its definition summed octave by
- * octave. */
+ * 9.  Also both turbulences (the vector one four octaves at a time too)
+ * against their definitions summed octave by octave. */
 static void test_batches(void)
 {
     unsigned long long x = 2024;
@@ -151,11 +151,22 @@ static void test_batches(void)
             wsum += w;
         }
         tbad += pattern_turbulence_scalar(&t, p) != 2.0 * (want - 0.25 * wsum);
+        /* The vector turbulence: the octaves' vector noise summed in order. */
+        Vec3 vs = v3(0, 0, 0);
+        w = 1.0;
+        g = 1.0;
+        for (int k = 0; k < octaves; k++) {
+            vs = v3_madd(vs, pattern_noise_vector(v3_scale(p, g)), w);
+            w *= omega;
+            g *= lambda;
+        }
+        Vec3 vt = pattern_turbulence(&t, p);
+        tbad += vt.x != vs.x || vt.y != vs.y || vt.z != vs.z;
     }
     if (bad || tbad)
         printf("  batches: %d of %d noise values, %d turbulences differ\n", bad, n, tbad);
     check(bad == 0, "pattern_noise_scaled gives pattern_noise's bits");
-    check(tbad == 0, "the scalar turbulence sums its octaves in order");
+    check(tbad == 0, "the turbulences sum their octaves in order");
 }
 
 int main(void)
