@@ -22,7 +22,6 @@
  * tests/unit/test_noise.c compares against a separate table of values
  * POV-Ray printed (tests/unit/noise_povray.inc). */
 #include <math.h>
-#include <stdbool.h>
 #include <stdint.h>
 
 #include "render/pattern.h"
@@ -35,28 +34,6 @@
 /* Offset added to the cell coordinates before hashing (measured: the
  * hash's XOR structure appears for k + 10000). */
 #define NOISE_OFFSET 10000
-
-/* Functions compiled for AVX2 and for the baseline, the one to run chosen
- * when the program loads (GCC's target_clones, on x86-64 with ifunc
- * support); elsewhere compiled once. */
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__has_attribute)
-#if __has_attribute(target_clones) && defined(__gnu_linux__)
-#define NOISE_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#endif
-#endif
-#ifndef NOISE_SIMD_CLONES
-#define NOISE_SIMD_CLONES
-#endif
-
-/* noise_points_avx2, for the octaves of the scalar turbulence: with GCC
- * or Clang on x86-64 (AVX2 intrinsics, target attribute, and the run-time
- * test __builtin_cpu_supports). */
-#if defined(__GNUC__) && defined(__x86_64__)
-#define NOISE_AVX2 1
-#include <immintrin.h>
-#else
-#define NOISE_AVX2 0
-#endif
 
 /* A row of noise_data holds four groups of NOISE_LANES numbers: the
  * values V, then the gradients' Gx, Gy and Gz; lanes 0-2 of each group
@@ -94,7 +71,7 @@ static int cell_axis(double v, double *t)
     return (int)((i + NOISE_OFFSET) & NOISE_MASK);
 }
 
-static inline __attribute__((always_inline)) void cell_find(Vec3 p, Cell *c)
+static void cell_find(Vec3 p, Cell *c)
 {
     c->x = cell_axis(p.x, &c->t[0]);
     c->y = cell_axis(p.y, &c->t[1]);
@@ -132,8 +109,7 @@ static double cell_blend_scalar(const Cell *c)
 
 /* The same sum in every lane: out[0..2] the vector noise (out[3] the
  * noise, computed alongside as it costs nothing more in SIMD). */
-static inline __attribute__((always_inline)) void cell_blend_lanes(const Cell *c,
-                                                                   double out[NOISE_LANES])
+static void cell_blend_lanes(const Cell *c, double out[NOISE_LANES])
 {
     double acc[NOISE_LANES] = {0.0, 0.0, 0.0, 0.0};
     for (int di = 0; di < 2; di++) {
@@ -155,182 +131,15 @@ static inline __attribute__((always_inline)) void cell_blend_lanes(const Cell *c
         out[k] = acc[k];
 }
 
-#if NOISE_AVX2
-/* The corner sums at the four points f[l] p in lanes first .. first +
- * ncomp - 1 of the rows (acc[k] lane l: lane first + k at point l),
- * unless a coordinate is not below NOISE_FAST_FLOOR_MAX in magnitude
- * (false: nothing written).  Lane l's arithmetic is cell_find's and
- * cell_blend_scalar's (or cell_blend_lanes') at that point, in the same
- * order, so every bit is the same: floor exact (vroundpd), t = v -
- * floor(v), the cell index (floor + NOISE_OFFSET) mod NOISE_SIZE from the
- * exact remainder of floor by NOISE_SIZE, and the tables read by gathers
- * of the aligned 32-bit words holding each entry (never past a table's
- * end). */
-__attribute__((target("avx2"))) static inline __attribute__((always_inline)) bool
-noise_batch_avx2(Vec3 p, const double *f, int first, int ncomp, __m256d acc[3])
-{
-    const __m256d fv = _mm256_loadu_pd(f);
-    const __m256d coord[3] = {_mm256_mul_pd(_mm256_set1_pd(p.x), fv),
-                              _mm256_mul_pd(_mm256_set1_pd(p.y), fv),
-                              _mm256_mul_pd(_mm256_set1_pd(p.z), fv)};
-    const __m256d sign = _mm256_set1_pd(-0.0), big = _mm256_set1_pd(NOISE_FAST_FLOOR_MAX);
-    __m256d ok = _mm256_set1_pd(0.0);
-    ok = _mm256_cmp_pd(ok, ok, _CMP_EQ_OQ); /* all ones */
-    for (int a = 0; a < 3; a++)
-        ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_andnot_pd(sign, coord[a]), big, _CMP_LT_OQ));
-    if (_mm256_movemask_pd(ok) != 0xf)
-        return false;
-    const __m256d size = _mm256_set1_pd(NOISE_SIZE), inv_size = _mm256_set1_pd(1.0 / NOISE_SIZE);
-    const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0), three = _mm256_set1_pd(3.0);
-    const __m128i offset = _mm_set1_epi32(NOISE_OFFSET), mask = _mm_set1_epi32(NOISE_MASK),
-                  m16 = _mm_set1_epi32(0xffff), m8 = _mm_set1_epi32(0xff), ione = _mm_set1_epi32(1);
-    __m256d t[3], w0[3], w1[3];
-    __m128i c[3];
-    for (int a = 0; a < 3; a++) {
-        __m256d v = coord[a];
-        __m256d f = _mm256_floor_pd(v);
-        t[a] = _mm256_sub_pd(v, f);
-        __m256d q = _mm256_floor_pd(_mm256_mul_pd(f, inv_size));
-        __m128i r = _mm256_cvttpd_epi32(_mm256_sub_pd(f, _mm256_mul_pd(q, size)));
-        c[a] = _mm_and_si128(_mm_add_epi32(r, offset), mask);
-        __m256d s = _mm256_mul_pd(_mm256_mul_pd(t[a], t[a]),
-                                  _mm256_sub_pd(three, _mm256_mul_pd(two, t[a])));
-        w0[a] = _mm256_sub_pd(one, s);
-        w1[a] = s;
-    }
-    for (int k = 0; k < ncomp; k++)
-        acc[k] = _mm256_setzero_pd();
-    for (int di = 0; di < 2; di++) {
-        __m128i ix = _mm_and_si128(_mm_add_epi32(c[0], _mm_set1_epi32(di)), mask);
-        /* noise_perm1[ix]: the word ix / 2, its upper half for odd ix. */
-        __m128i word = _mm_i32gather_epi32((const int *)noise_perm1, _mm_srli_epi32(ix, 1), 4);
-        __m128i X =
-            _mm_and_si128(_mm_srlv_epi32(word, _mm_slli_epi32(_mm_and_si128(ix, ione), 4)), m16);
-        __m256d wx = di ? w1[0] : w0[0];
-        __m256d dx = di ? _mm256_sub_pd(t[0], one) : t[0];
-        for (int dj = 0; dj < 2; dj++) {
-            __m128i iy =
-                _mm_xor_si128(X, _mm_and_si128(_mm_add_epi32(c[1], _mm_set1_epi32(dj)), mask));
-            word = _mm_i32gather_epi32((const int *)noise_perm2, _mm_srli_epi32(iy, 1), 4);
-            __m128i XY = _mm_and_si128(
-                _mm_srlv_epi32(word, _mm_slli_epi32(_mm_and_si128(iy, ione), 4)), m16);
-            __m256d wxy = _mm256_mul_pd(wx, dj ? w1[1] : w0[1]);
-            __m256d dy = dj ? _mm256_sub_pd(t[1], one) : t[1];
-            for (int dk = 0; dk < 2; dk++) {
-                __m128i iz =
-                    _mm_xor_si128(XY, _mm_and_si128(_mm_add_epi32(c[2], _mm_set1_epi32(dk)), mask));
-                /* noise_label[iz]: byte iz % 4 of the word iz / 4. */
-                word = _mm_i32gather_epi32((const int *)noise_label, _mm_srli_epi32(iz, 2), 4);
-                __m128i L = _mm_and_si128(
-                    _mm_srlv_epi32(word, _mm_slli_epi32(_mm_and_si128(iz, _mm_set1_epi32(3)), 3)),
-                    m8);
-                __m128i row = _mm_slli_epi32(L, 4); /* 16 doubles a row */
-                __m256d w = _mm256_mul_pd(wxy, dk ? w1[2] : w0[2]);
-                __m256d dz = dk ? _mm256_sub_pd(t[2], one) : t[2];
-                for (int k = 0; k < ncomp; k++) {
-                    const double *data = &noise_data[0][first + k];
-                    __m256d e0 = _mm256_i32gather_pd(data, row, 8);
-                    __m256d e1 = _mm256_i32gather_pd(data + NOISE_LANES, row, 8);
-                    __m256d e2 = _mm256_i32gather_pd(data + 2 * NOISE_LANES, row, 8);
-                    __m256d e3 = _mm256_i32gather_pd(data + 3 * NOISE_LANES, row, 8);
-                    __m256d e = _mm256_add_pd(e0, _mm256_mul_pd(e1, dx));
-                    e = _mm256_add_pd(e, _mm256_mul_pd(e2, dy));
-                    e = _mm256_add_pd(e, _mm256_mul_pd(e3, dz));
-                    acc[k] = _mm256_add_pd(acc[k], _mm256_mul_pd(w, e));
-                }
-            }
-        }
-    }
-    return true;
-}
-
-/* pattern_noise at the four points f[l] p (out[l]), or false. */
-__attribute__((target("avx2"))) static bool noise_points_avx2(Vec3 p, const double *f, double *out)
-{
-    __m256d acc[3];
-    if (!noise_batch_avx2(p, f, NOISE_LANE_SCALAR, 1, acc))
-        return false;
-    /* n < 0 ? 0 : n > 1 ? 1 : n, signed zeros and NaN kept. */
-    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
-    __m256d n = _mm256_blendv_pd(acc[0], zero, _mm256_cmp_pd(acc[0], zero, _CMP_LT_OQ));
-    n = _mm256_blendv_pd(n, one, _mm256_cmp_pd(n, one, _CMP_GT_OQ));
-    _mm256_storeu_pd(out, n);
-    return true;
-}
-
-/* pattern_noise_vector at the four points f[l] p (component k of point l
- * in out[k][l]), or false. */
-__attribute__((target("avx2"))) static bool noise_vector_points_avx2(Vec3 p, const double *f,
-                                                                     double out[3][4])
-{
-    __m256d acc[3];
-    if (!noise_batch_avx2(p, f, 0, 3, acc))
-        return false;
-    for (int k = 0; k < 3; k++)
-        _mm256_storeu_pd(out[k], acc[k]);
-    return true;
-}
-#endif
-
-static double noise_clamp(double n)
-{
-    return n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
-}
-
-void pattern_noise_scaled(Vec3 p, const double *f, int n, double *out)
-{
-    int i = 0;
-#if NOISE_AVX2
-    /* Two or more left: four at a time on a processor with AVX2 (spare
-     * lanes repeat the first); one left, or a coordinate too large for the
-     * fast floor: one at a time. */
-    if (n >= 2 && __builtin_cpu_supports("avx2")) {
-        for (; n - i >= 2; i += 4) {
-            double fl[4], v[4];
-            int k = n - i < 4 ? n - i : 4;
-            for (int l = 0; l < 4; l++)
-                fl[l] = f[i + (l < k ? l : 0)];
-            if (!noise_points_avx2(p, fl, v))
-                break;
-            for (int l = 0; l < k; l++)
-                out[i + l] = v[l];
-        }
-    }
-#endif
-    for (; i < n; i++)
-        out[i] = pattern_noise(v3_scale(p, f[i]));
-}
-
-/* out[i] = pattern_noise_vector(f[i] p) for i < n, as pattern_noise_scaled. */
-static void noise_vector_scaled(Vec3 p, const double *f, int n, Vec3 *out)
-{
-    int i = 0;
-#if NOISE_AVX2
-    if (n >= 2 && __builtin_cpu_supports("avx2")) {
-        for (; n - i >= 2; i += 4) {
-            double fl[4], v[3][4];
-            int k = n - i < 4 ? n - i : 4;
-            for (int l = 0; l < 4; l++)
-                fl[l] = f[i + (l < k ? l : 0)];
-            if (!noise_vector_points_avx2(p, fl, v))
-                break;
-            for (int l = 0; l < k; l++)
-                out[i + l] = v3(v[0][l], v[1][l], v[2][l]);
-        }
-    }
-#endif
-    for (; i < n; i++)
-        out[i] = pattern_noise_vector(v3_scale(p, f[i]));
-}
-
 double pattern_noise(Vec3 p)
 {
     Cell c;
     cell_find(p, &c);
-    return noise_clamp(cell_blend_scalar(&c));
+    double n = cell_blend_scalar(&c);
+    return n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
 }
 
-NOISE_SIMD_CLONES Vec3 pattern_noise_vector(Vec3 p)
+Vec3 pattern_noise_vector(Vec3 p)
 {
     Cell c;
     double v[NOISE_LANES];
@@ -338,10 +147,6 @@ NOISE_SIMD_CLONES Vec3 pattern_noise_vector(Vec3 p)
     cell_blend_lanes(&c, v);
     return v3(v[0], v[1], v[2]);
 }
-
-/* Most octaves a turbulence works out at once; more are taken in turns of
- * this many. */
-#define TURB_BATCH 8
 
 /* The sum over t->octaves of omega^i noise_vector(lambda^i p), times
  * t->amount.  Measured against vturbulence and a gradient pattern with
@@ -353,19 +158,10 @@ Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
     Vec3 sum = v3(0, 0, 0);
     double w = 1.0, f = 1.0;
     double omega = (float)t->omega, lambda = (float)t->lambda;
-    for (int i = 0; i < t->octaves; i += TURB_BATCH) {
-        int k = t->octaves - i < TURB_BATCH ? t->octaves - i : TURB_BATCH;
-        double fs[TURB_BATCH];
-        Vec3 n[TURB_BATCH];
-        for (int l = 0; l < k; l++) {
-            fs[l] = f;
-            f *= lambda;
-        }
-        noise_vector_scaled(p, fs, k, n);
-        for (int l = 0; l < k; l++) {
-            sum = v3_madd(sum, n[l], w);
-            w *= omega;
-        }
+    for (int i = 0; i < t->octaves; i++) {
+        sum = v3_madd(sum, pattern_noise_vector(v3_scale(p, f)), w);
+        w *= omega;
+        f *= lambda;
     }
     return v3(sum.x * t->amount.x, sum.y * t->amount.y, sum.z * t->amount.z);
 }
@@ -386,30 +182,15 @@ Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
 
 double pattern_turbulence_scalar(const Turbulence *t, Vec3 p)
 {
-    double sum = 0.0, w = 1.0, f = 1.0, wsum = 1.0;
+    double n = pattern_noise(p);
+    double sum = n < TURB_CLAMP_LO ? TURB_CLAMP_LO : n > TURB_CLAMP_HI ? TURB_CLAMP_HI : n;
+    double w = 1.0, f = 1.0, wsum = 1.0;
     double omega = (float)t->omega, lambda = (float)t->lambda;
-    int octaves = t->octaves > 1 ? t->octaves : 1;
-    for (int i = 0; i < octaves; i += TURB_BATCH) {
-        int k = octaves - i < TURB_BATCH ? octaves - i : TURB_BATCH;
-        double fs[TURB_BATCH], n[TURB_BATCH];
-        for (int l = 0; l < k; l++) {
-            if (i + l > 0)
-                f *= lambda;
-            fs[l] = f;
-        }
-        pattern_noise_scaled(p, fs, k, n);
-        int l = 0;
-        if (i == 0) {
-            sum = n[0] < TURB_CLAMP_LO   ? TURB_CLAMP_LO
-                  : n[0] > TURB_CLAMP_HI ? TURB_CLAMP_HI
-                                         : n[0];
-            l = 1;
-        }
-        for (; l < k; l++) {
-            w *= omega;
-            sum += w * n[l];
-            wsum += w;
-        }
+    for (int i = 1; i < t->octaves; i++) {
+        w *= omega;
+        f *= lambda;
+        sum += w * pattern_noise(v3_scale(p, f));
+        wsum += w;
     }
     return 2.0 * (sum - TURB_CLAMP_LO * wsum);
 }

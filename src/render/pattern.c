@@ -111,12 +111,10 @@ double pattern_raw(const Pigment *pg, Vec3 p)
          * GRANITE_OCTAVES octaves of min(|2 n - 1|, 1/2) / 2^i, n the noise
          * at GRANITE_FREQ 2^i p (the cap at 1/2 is POV-Ray's: without it
          * a quarter of the points are off by up to .05). */
-        double fs[GRANITE_OCTAVES], n[GRANITE_OCTAVES], sum = 0.0, f = GRANITE_FREQ, w = 1.0;
-        for (int i = 0; i < GRANITE_OCTAVES; i++, f *= 2.0)
-            fs[i] = f;
-        pattern_noise_scaled(p, fs, GRANITE_OCTAVES, n);
+        double sum = 0.0, f = GRANITE_FREQ, w = 1.0;
         for (int i = 0; i < GRANITE_OCTAVES; i++) {
-            sum += w * fmin(fabs(2.0 * n[i] - 1.0), GRANITE_CAP);
+            sum += w * fmin(fabs(2.0 * pattern_noise(v3_scale(p, f)) - 1.0), GRANITE_CAP);
+            f *= 2.0;
             w *= 0.5;
         }
         return sum;

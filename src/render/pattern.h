@@ -35,8 +35,6 @@ const BlendMap *pattern_default_map(PatternKind k);
 
 /* noise.c: solid noise in [0, 1] with POV-Ray bozo's distribution of values. */
 double pattern_noise(Vec3 p);
-/* out[i] = pattern_noise(f[i] p) for i < n, several at a time. */
-void pattern_noise_scaled(Vec3 p, const double *f, int n, double *out);
 /* Vector noise, each component in about [-1, 1], zero on the lattice. */
 Vec3 pattern_noise_vector(Vec3 p);
 /* agate's built-in turbulence: a scalar in about [-.24, .74]. */

@@ -114,67 +114,11 @@ static void test_structure(void)
     check(pattern_noise(v3(p.x + 1, p.y, p.z)) != n, "but not 1");
 }
 
-/* pattern_noise_scaled (four octaves at a time with AVX2 where the
- * processor has it) must give pattern_noise's every bit: seeded random
- * points of every size (to past the fast floor's 1e15, where it goes one
- * at a time), the octave scales of granite and of turbulence, n from 1 to
- * 9.  Also both turbulences (the vector one four octaves at a time too)
- * against their definitions summed octave by octave. */
-static void test_batches(void)
-{
-    unsigned long long x = 2024;
-    int bad = 0, n = 0, tbad = 0;
-    for (int i = 0; i < 20000; i++) {
-        double c[3];
-        for (int k = 0; k < 3; k++) {
-            x = x * 6364136223846793005ull + 1442695040888963407ull;
-            double u = (double)(x >> 11) / 9007199254740992.0 - 0.5;
-            c[k] = u * ldexp(1.0, (int)(x >> 3 & 63) - 10); /* 2^-11 .. 2^52 */
-        }
-        Vec3 p = v3(c[0], c[1], c[2]);
-        int octaves = 1 + i % 9;
-        double f[9], got[9], s = i % 2 ? 2.0 : (double)(float)2.1;
-        f[0] = i % 3 ? 1.0 : 4.0;
-        for (int k = 1; k < octaves; k++)
-            f[k] = f[k - 1] * s;
-        pattern_noise_scaled(p, f, octaves, got);
-        for (int k = 0; k < octaves; k++, n++)
-            bad += got[k] != pattern_noise(v3_scale(p, f[k]));
-        Turbulence t = {{1, 1, 1}, octaves, i % 2 ? 0.5 : 0.7, i % 2 ? 2.0 : 2.1};
-        double want = pattern_noise(p), w = 1.0, wsum = 1.0, g = 1.0;
-        double omega = (float)t.omega, lambda = (float)t.lambda;
-        want = want < 0.25 ? 0.25 : want > 0.75 ? 0.75 : want;
-        for (int k = 1; k < octaves; k++) {
-            w *= omega;
-            g *= lambda;
-            want += w * pattern_noise(v3_scale(p, g));
-            wsum += w;
-        }
-        tbad += pattern_turbulence_scalar(&t, p) != 2.0 * (want - 0.25 * wsum);
-        /* The vector turbulence: the octaves' vector noise summed in order. */
-        Vec3 vs = v3(0, 0, 0);
-        w = 1.0;
-        g = 1.0;
-        for (int k = 0; k < octaves; k++) {
-            vs = v3_madd(vs, pattern_noise_vector(v3_scale(p, g)), w);
-            w *= omega;
-            g *= lambda;
-        }
-        Vec3 vt = pattern_turbulence(&t, p);
-        tbad += vt.x != vs.x || vt.y != vs.y || vt.z != vs.z;
-    }
-    if (bad || tbad)
-        printf("  batches: %d of %d noise values, %d turbulences differ\n", bad, n, tbad);
-    check(bad == 0, "pattern_noise_scaled gives pattern_noise's bits");
-    check(tbad == 0, "the turbulences sum their octaves in order");
-}
-
 int main(void)
 {
     test_scalar();
     test_vector();
     test_structure();
-    test_batches();
     printf("test_noise: %d checks, %d failures\n", checks, failures);
     return failures ? 1 : 0;
 }
