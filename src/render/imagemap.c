@@ -43,12 +43,14 @@
 
 static double snap(double v)
 {
-    double r = nearbyint(v);
-    return fabs(v - r) <= IMAGE_SNAP_REL * fmax(1.0, fabs(v)) ? r : v;
+    double r = pattern_round(v), a = fabs(v);
+    return fabs(v - r) <= IMAGE_SNAP_REL * (a > 1.0 ? a : 1.0) ? r : v;
 }
 
 static int wrap_index(int i, int n)
 {
+    if (i >= 0 && i < n)
+        return i; /* the usual case: no division */
     i %= n;
     return i < 0 ? i + n : i;
 }
@@ -75,10 +77,10 @@ static void map_coords(const ImageMap *im, Vec3 p, double *x, double *y)
         return;
     }
     double u = (p.x == 0.0 && p.z == 0.0) ? 0.0 : atan2(p.z, p.x) / (2.0 * M_PI);
-    *x = u - floor(u);
+    *x = u - pattern_floor(u);
     if (im->map_type == IMAGE_MAP_SPHERICAL) {
         double r = v3_len(p);
-        *y = r > 0.0 ? asin(fmax(-1.0, fmin(1.0, p.y / r))) / M_PI + 0.5 : 0.5;
+        *y = r > 0.0 ? asin(pt_fmax(-1.0, pt_fmin(1.0, p.y / r))) / M_PI + 0.5 : 0.5;
     } else if (im->map_type == IMAGE_MAP_CYLINDRICAL) {
         *y = p.y;
     } else { /* IMAGE_MAP_TORUS */
@@ -94,13 +96,13 @@ Colour pattern_image_colour(const ImageMap *im, Vec3 p)
     double x = snap(mx), y = snap(my);
     if (im->once && (x < 0.0 || x >= 1.0 || y < 0.0 || y >= 1.0))
         return colour(0, 0, 0, 0, 1);
-    x -= floor(x);
-    y -= floor(y);
+    x -= pattern_floor(x);
+    y -= pattern_floor(y);
     double fx = x * im->width, fy = (1.0 - y) * im->height; /* in pixels */
     double acc[5] = {0, 0, 0, 0, 0};
     if (im->interpolate == 2 || im->interpolate == 4) {
         double cx = fx - 0.5, cy = fy - 0.5; /* relative to pixel centres */
-        int i0 = (int)floor(cx), j0 = (int)floor(cy);
+        int i0 = (int)pattern_floor(cx), j0 = (int)pattern_floor(cy);
         double a = cx - i0, b = cy - j0;
         if (im->interpolate == 2) {
             add_pixel(acc, pixel(im, i0, j0), (1 - a) * (1 - b));

@@ -28,32 +28,6 @@
 #define GRANITE_FREQ 4.0
 #define GRANITE_CAP 0.5
 
-/* Magnitude from which every double is an integer (2^52): below it
- * adding and taking away 2^52 rounds to an integer, and a long long holds
- * floor's value exactly. */
-#define PATTERN_INT_MIN 4503599627370496.0
-
-/* floor(v) without the libm call (the same double, signed zeros too). */
-static double pattern_floor(double v)
-{
-    /* At and above 2^52: an integer already, infinite or NaN. */
-    if (!(fabs(v) < PATTERN_INT_MIN))
-        return floor(v);
-    double i = (double)(long long)v; /* truncates */
-    return i > v ? i - 1.0 : i == v ? v : i;
-}
-
-/* nearbyint(v) in the default rounding mode (to nearest, ties to even)
- * without the libm call: below 2^52, v + 2^52 - 2^52 rounds so exactly;
- * the result has v's sign, as nearbyint's has. */
-static double pattern_round(double v)
-{
-    if (!(fabs(v) < PATTERN_INT_MIN))
-        return nearbyint(v);
-    double a = (fabs(v) + PATTERN_INT_MIN) - PATTERN_INT_MIN;
-    return copysign(a, v);
-}
-
 static double checker_floor(double v)
 {
     double r = pattern_round(v);

@@ -5,7 +5,35 @@
 #ifndef PT_RENDER_PATTERN_H
 #define PT_RENDER_PATTERN_H
 
+#include <math.h>
+
 #include "scene/scene.h"
+
+/* Magnitude from which every double is an integer (2^52): below it
+ * adding and taking away 2^52 rounds to an integer, and a long long holds
+ * floor's value exactly. */
+#define PATTERN_INT_MIN 4503599627370496.0
+
+/* floor(v) without the libm call (the same double, signed zeros too). */
+static inline double pattern_floor(double v)
+{
+    /* At and above 2^52: an integer already, infinite or NaN. */
+    if (!(fabs(v) < PATTERN_INT_MIN))
+        return floor(v);
+    double i = (double)(long long)v; /* truncates */
+    return i > v ? i - 1.0 : i == v ? v : i;
+}
+
+/* nearbyint(v) in the default rounding mode (to nearest, ties to even)
+ * without the libm call: below 2^52, v + 2^52 - 2^52 rounds so exactly;
+ * the result has v's sign, as nearbyint's has. */
+static inline double pattern_round(double v)
+{
+    if (!(fabs(v) < PATTERN_INT_MIN))
+        return nearbyint(v);
+    double a = (fabs(v) + PATTERN_INT_MIN) - PATTERN_INT_MIN;
+    return copysign(a, v);
+}
 
 /* Colour of pigment pg at point p, p given in the space the pigment was
  * declared in (pg->trans is applied here). */
