@@ -28,7 +28,7 @@
 #define GRANITE_FREQ 4.0
 #define GRANITE_CAP 0.5
 
-static double checker_floor(double v)
+static inline double checker_floor(double v)
 {
     double r = pattern_round(v);
     double a = fabs(v);
@@ -38,7 +38,7 @@ static double checker_floor(double v)
 }
 
 /* Is the integer s odd?  (fmod(|s|, 2) == 1: false for NaN and infinities.) */
-static bool checker_odd(double s)
+static inline bool checker_odd(double s)
 {
     if (fabs(s) < PATTERN_INT_MIN)
         return (long long)s % 2 != 0;
