@@ -111,7 +111,8 @@ static double bits_double(uint64_t b)
  * sRGB curve, the float product and the rounding all are monotonic; the
  * curve's drop of 3e-8 where its pieces meet lies far from any rounding
  * boundary: 10.31 of 255), so the thresholds give every sample exactly: no
- * difference over every float in [0, 1] for sRGB files (test_image.c). */
+ * difference over every float in [0, 1] for six configurations
+ * (test_image.c). */
 void image_encoder_tabulate(ImageEncoder *enc, size_t npixels)
 {
     enc->lut_maxval = 0;

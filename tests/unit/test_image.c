@@ -173,7 +173,8 @@ static void check_alpha(void)
  * exactly: at the floats around every threshold, and at seeded random
  * values (with straight alpha, which makes the buffer values doubles).
  * Once, over every float in [0, 1] (10^9 values, 25 s a configuration),
- * no sample differed for sRGB 8-bit with assumed_gamma 1 and 2.2. */
+ * no sample differed for sRGB with assumed_gamma 1 and 2.2, File_Gamma
+ * 2.2, assumed_gamma 2.2 with File_Gamma 1, a legacy scene, and 5 bits. */
 static void check_lut_config(const char *name, double wg, double fg, int bits, int alpha)
 {
     PtOptions o;
