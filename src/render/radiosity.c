@@ -62,15 +62,77 @@
  * gave 2274 and 50838 here, this rule 2274 and 3539 (with error_bound
  * unchanged at depth 1: 10062), at the same image figures. */
 
-/* Levels of the lookup grid (cell sizes cell0 * 2^L). */
+/* Levels of the grid that fixes the order of summation (cell sizes
+ * cell0 * 2^L). */
 #define RAD_LEVELS 48
 /* Cell index bits per axis in a grid key (wrapping beyond only adds
  * candidates, which the weight test rejects). */
 #define RAD_KEY_BITS 19
+/* The scan grid's cells at level L are cell0 * 2^L / 2^RAD_SCAN_SPLIT
+ * wide: a quarter of the order grid's, so that an entry's box (its reach
+ * is a quarter to a half of its level's cell) is 2 to 4 of them wide.
+ * Measured on scenes/radiosity_emission.pov (callgrind, whole render):
+ * halves 5.16 G instructions, quarters 4.78 G, eighths 4.79 G (and twice
+ * the lists' memory). */
+#define RAD_SCAN_SPLIT 2
+/* Most scan cells an entry's box may span per axis: at most 2^SPLIT of
+ * them wide (its reach is at most a quarter of its level's cell), so it
+ * touches 2^SPLIT + 2; wider boxes (the top level's, and those of a
+ * pretrace bound above error_bound) and entries with no finite box go to
+ * a list every lookup scans. */
+#define RAD_SPAN_MAX ((1 << RAD_SCAN_SPLIT) + 2)
+/* An entry's box is its reach a * r widened by this fraction, plus
+ * RAD_BOX_SLACK_ABS times each coordinate's magnitude: more than the
+ * rounding of the weight's distance (a few ulps) and of the box's bounds,
+ * so that every entry of positive weight has a box holding the point. */
+#define RAD_BOX_SLACK 1e-6
+#define RAD_BOX_SLACK_ABS 1e-12
+/* Boxes and queries are placed in scan cells only within this many cells
+ * of the origin (below 2^53: floor and the integer conversion are exact);
+ * entries beyond go to the every-lookup list, and a point beyond lies in
+ * no entry's box at that level. */
+#define RAD_COORD_MAX 1e15
+/* Smallest reach a scan box is made for: below it the squares of the
+ * distance test could underflow (such an entry goes to the every-lookup
+ * list, which skips the distance pre-test). */
+#define RAD_REACH_MIN 1e-140
+/* The distance pre-test drops an entry when |p - e.p|^2 exceeds
+ * (a * e.r)^2 by more than this fraction: Ward's test needs
+ * |p - e.p| / e.r < a, and the pre-test must never drop an entry the
+ * full test (radiosity_weight, a few ulps of rounding) would keep. */
+#define RAD_DIST2_SLACK 1e-6
+
+/* An entry as a lookup scans it; its colour and order key are read only
+ * for the entries of positive weight.  idx: its place in RadCache.e (or
+ * RadLocal.e for a job's entries). */
+typedef struct RadRec {
+    Vec3 p;
+    double r;
+    Vec3 n;
+    int idx;
+} RadRec;
+
+/* A job's records of one bounce depth, in the order taken. */
+typedef struct RadRecs {
+    RadRec *r;
+    int n, cap;
+} RadRecs;
+
+/* An entry of positive weight found by a lookup, with its order key
+ * ((level, cell, index) in the order grid). */
+typedef struct RadUse {
+    uint64_t order;
+    double w;
+    int idx;
+} RadUse;
 
 struct RadLocal {
-    RadEntry *e;
+    RadEntry *e; /* the job's entries in the order taken */
     int n, cap;
+    RadRecs *depth; /* their records by bounce depth */
+    int ndepth;
+    RadUse *use; /* scratch of radiosity_lookup */
+    int ucap;
     bool nomem;
 };
 
@@ -79,25 +141,59 @@ typedef struct RadJob {
     int n;
 } RadJob;
 
-/* One grid cell: the entries whose position lies in it at its level,
- * order[start .. start + len). */
-typedef struct RadCell {
+/* One scan cell: the records whose box overlaps it, list[start ..
+ * start + len) in scan order (key RAD_SLOT_EMPTY: an empty hash slot). */
+typedef struct RadSlot {
     uint64_t key;
-    int start, len;
-} RadCell;
+    uint32_t start, len;
+} RadSlot;
+
+/* The scan grid of one bounce depth: each entry's box (a * r about its
+ * position, a the pass's error bound at that depth) is listed in every
+ * scan cell of its level it overlaps, so a lookup reads one cell per
+ * level.  Built by radiosity_pass_begin. */
+typedef struct RadGrid {
+    RadRec *rec; /* the depth's entries, by (level, cell z, y, x, index) */
+    int nrec;
+    RadSlot *slot;
+    size_t cap; /* power of two; 0: no cells */
+    uint32_t *list;
+    uint32_t *wide; /* records scanned at every lookup, ascending */
+    int nwide;
+    double a; /* the bound the boxes were made for */
+    int nlev;
+    unsigned char lev[RAD_LEVELS]; /* levels holding boxes, ascending */
+    /* Per level (indexed as lev): the least and greatest distance from
+     * the camera of a point in one of its boxes (widened as the boxes
+     * are), so that a lookup skips the levels whose boxes lie nearer or
+     * farther than its point: values reach about their distance from the
+     * camera times a factor (minimum_reuse to maximum_reuse), so only a
+     * few levels hold values near a given point. */
+    double dlo[RAD_LEVELS], dhi[RAD_LEVELS];
+} RadGrid;
 
 struct RadCache {
     const Scene *scene;
     const Radiosity *rs;
     RadEntry *e;
     int n, cap;
-    /* Lookup grid over e[] (rebuilt by radiosity_pass_end). */
+    /* The order grid over e[]: entry i lies in cell key[i] (level and
+     * cell coordinates); a lookup sums its usable entries in the order of
+     * (level, place of the cell among the 2 x 2 x 2 cells nearest the
+     * point, index).  That was the order of the lookup itself before the
+     * scan grids, kept so that the sums' rounding and so the images stay
+     * as they were. */
     double cell0;
     Vec3 origin;
-    uint64_t level_mask;
-    RadCell *cells;
-    size_t ncells_cap; /* power of two, 0: no grid */
-    int *order;
+    double lsize[RAD_LEVELS]; /* cell0 * 2^L */
+    double sinv[RAD_LEVELS];  /* 1 / scan cell size at L */
+    uint64_t *key;
+    /* Scan grids by depth, built for the first grid_n entries and the
+     * pass kind grid_pretrace (valid: built at all). */
+    RadGrid *grid;
+    int ngrid;
+    int grid_n;
+    bool grid_pretrace, grid_valid;
     /* The pass under way. */
     bool pretrace;
     RadJob *jobs;
@@ -111,21 +207,28 @@ Vec3 radiosity_direction(int i, int n)
     return v3(r * cos(phi), r * sin(phi), sqrt(r2 < 1.0 ? 1.0 - r2 : 0.0));
 }
 
-double radiosity_weight(const RadEntry *e, Vec3 p, Vec3 n, double a)
+/* Ward's weight of an entry at ep, unit normal en, radius er (the one
+ * arithmetic of radiosity_weight, shared by the lookups). */
+static inline double weight_at(Vec3 ep, Vec3 en, double er, Vec3 p, Vec3 n, double a)
 {
-    Vec3 d = v3_sub(p, e->p);
+    Vec3 d = v3_sub(p, ep);
     double dist = v3_len(d);
-    double cosn = v3_dot(n, e->n);
+    double cosn = v3_dot(n, en);
     if (cosn <= 0.0)
         return 0.0;
-    double eps = dist / e->r + sqrt(cosn < 1.0 ? 1.0 - cosn : 0.0);
+    double eps = dist / er + sqrt(cosn < 1.0 ? 1.0 - cosn : 0.0);
     if (eps >= a)
         return 0.0;
-    if (v3_dot(d, v3_add(n, e->n)) * 0.5 < -RAD_FRONT_TOL * e->r)
+    if (v3_dot(d, v3_add(n, en)) * 0.5 < -RAD_FRONT_TOL * er)
         return 0.0;
     if (eps < RAD_EPS_MIN * a)
         eps = RAD_EPS_MIN * a;
     return 1.0 / eps - 1.0 / a;
+}
+
+double radiosity_weight(const RadEntry *e, Vec3 p, Vec3 n, double a)
+{
+    return weight_at(e->p, e->n, e->r, p, n, a);
 }
 
 RadCache *radiosity_new(const Scene *s, bool *nomem)
@@ -153,14 +256,31 @@ static void free_jobs(RadCache *c)
     c->njobs = 0;
 }
 
+static void free_grids(RadCache *c)
+{
+    for (int d = 0; d < c->ngrid; d++) {
+        RadGrid *g = &c->grid[d];
+        pt_free(g->rec);
+        pt_free(g->slot);
+        pt_free(g->list);
+        pt_free(g->wide);
+    }
+    pt_free(c->grid);
+    pt_free(c->key);
+    c->grid = NULL;
+    c->key = NULL;
+    c->ngrid = 0;
+    c->grid_n = 0;
+    c->grid_valid = false;
+}
+
 void radiosity_free(RadCache *c)
 {
     if (!c)
         return;
     free_jobs(c);
+    free_grids(c);
     pt_free(c->e);
-    pt_free(c->cells);
-    pt_free(c->order);
     pt_free(c);
 }
 
@@ -168,8 +288,13 @@ RadLocal *radiosity_local_new(void) { return pt_calloc(1, sizeof(RadLocal)); }
 
 void radiosity_local_free(RadLocal *l)
 {
-    if (l)
-        pt_free(l->e);
+    if (!l)
+        return;
+    pt_free(l->e);
+    for (int d = 0; d < l->ndepth; d++)
+        pt_free(l->depth[d].r);
+    pt_free(l->depth);
+    pt_free(l->use);
     pt_free(l);
 }
 
@@ -190,22 +315,16 @@ int radiosity_pretrace_steps(const Radiosity *r, int w, double *step, int max)
     return k;
 }
 
-bool radiosity_pass_begin(RadCache *c, int jobs, bool pretrace)
+static void local_clear(RadLocal *l)
 {
-    free_jobs(c);
-    c->pretrace = pretrace;
-    if (!pretrace)
-        return true;
-    c->jobs = pt_calloc((size_t)jobs, sizeof *c->jobs);
-    if (!c->jobs)
-        return false;
-    c->njobs = jobs;
-    return true;
+    l->n = 0;
+    for (int d = 0; d < l->ndepth; d++)
+        l->depth[d].n = 0;
 }
 
 void radiosity_job_begin(RadLocal *l)
 {
-    l->n = 0;
+    local_clear(l);
     l->nomem = false;
 }
 
@@ -221,11 +340,11 @@ bool radiosity_job_end(RadCache *c, RadLocal *l, int j)
             ok = false;
         }
     }
-    l->n = 0;
+    local_clear(l);
     return ok;
 }
 
-/* ---- the lookup grid ------------------------------------------------- */
+/* ---- the order grid -------------------------------------------------- */
 
 static uint64_t cell_key(int level, int64_t ix, int64_t iy, int64_t iz)
 {
@@ -262,39 +381,19 @@ static int entry_level(const RadCache *c, const RadEntry *e)
     return L;
 }
 
-static double level_size(const RadCache *c, int L) { return ldexp(c->cell0, L); }
-
 static uint64_t entry_key(const RadCache *c, const RadEntry *e, int L)
 {
-    double cs = level_size(c, L);
+    double cs = c->lsize[L];
     Vec3 q = v3_sub(e->p, c->origin);
     return cell_key(L, (int64_t)floor(q.x / cs), (int64_t)floor(q.y / cs),
                     (int64_t)floor(q.z / cs));
 }
 
-typedef struct KeyIdx {
-    uint64_t key;
-    int idx;
-} KeyIdx;
-
-static int keyidx_cmp(const void *a, const void *b)
+/* The order grid: cell0 (the smallest cell reaching twice an entry's
+ * reach), the origin (the least corner of the entries) and each entry's
+ * cell.  False on out-of-memory. */
+static bool order_build(RadCache *c)
 {
-    const KeyIdx *x = a, *y = b;
-    if (x->key != y->key)
-        return x->key < y->key ? -1 : 1;
-    return (x->idx > y->idx) - (x->idx < y->idx);
-}
-
-static bool grid_build(RadCache *c)
-{
-    pt_free(c->cells);
-    pt_free(c->order);
-    c->cells = NULL;
-    c->order = NULL;
-    c->ncells_cap = 0;
-    c->level_mask = 0;
-    if (c->n == 0)
-        return true;
     double mn = INFINITY;
     Vec3 lo = c->e[0].p;
     for (int i = 0; i < c->n; i++) {
@@ -305,37 +404,287 @@ static bool grid_build(RadCache *c)
     }
     c->cell0 = isfinite(mn) ? mn : 1.0;
     c->origin = lo;
-    KeyIdx *ki = pt_malloc((size_t)c->n * sizeof *ki);
-    c->order = pt_malloc((size_t)c->n * sizeof *c->order);
-    size_t cap = 16;
-    while (cap < 2 * (size_t)c->n)
-        cap *= 2;
-    c->cells = pt_calloc(cap, sizeof *c->cells);
-    if (!ki || !c->order || !c->cells) {
-        pt_free(ki);
+    for (int L = 0; L < RAD_LEVELS; L++) {
+        c->lsize[L] = ldexp(c->cell0, L);
+        c->sinv[L] = 1.0 / ldexp(c->cell0, L - RAD_SCAN_SPLIT);
+    }
+    c->key = pt_malloc((size_t)c->n * sizeof *c->key);
+    if (!c->key)
+        return false;
+    for (int i = 0; i < c->n; i++)
+        c->key[i] = entry_key(c, &c->e[i], entry_level(c, &c->e[i]));
+    return true;
+}
+
+/* Where a point of world coordinate v lies along one axis of the scan
+ * grid (origin o, inverse cell size inv), in cells: non-decreasing in v,
+ * as every rounded operation in it is. */
+static inline double scan_coord(double v, double o, double inv)
+{
+    return (v - o) * inv;
+}
+
+/* floor(t) for |t| < RAD_COORD_MAX, inline (libm's floor is a call on
+ * x86-64 without SSE4.1). */
+static inline int64_t floor_small(double t)
+{
+    int64_t i = (int64_t)t;
+    return i - ((double)i > t);
+}
+
+/* ---- the scan grids -------------------------------------------------- */
+
+/* The scan cells [lo, hi] (per axis) that record r's box overlaps at
+ * level L under bound a; false if the box is not finite, is too small for
+ * the distance pre-test, spans more than RAD_SPAN_MAX cells or lies
+ * beyond RAD_COORD_MAX. */
+static bool box_cells(const RadCache *c, const RadRec *r, int L, double a, int64_t lo[3],
+                      int64_t hi[3])
+{
+    double h = a * r->r;
+    if (!(h >= RAD_REACH_MIN) || !isfinite(h))
+        return false;
+    h += h * RAD_BOX_SLACK;
+    const double v[3] = {r->p.x, r->p.y, r->p.z}, o[3] = {c->origin.x, c->origin.y, c->origin.z};
+    for (int k = 0; k < 3; k++) {
+        double s = h + fabs(v[k]) * RAD_BOX_SLACK_ABS;
+        double tl = scan_coord(v[k] - s, o[k], c->sinv[L]);
+        double th = scan_coord(v[k] + s, o[k], c->sinv[L]);
+        if (!(fabs(tl) < RAD_COORD_MAX && fabs(th) < RAD_COORD_MAX))
+            return false;
+        lo[k] = floor_small(tl);
+        hi[k] = floor_small(th);
+        if (hi[k] - lo[k] >= RAD_SPAN_MAX)
+            return false;
+    }
+    return true;
+}
+
+/* Key of an empty slot (no cell has it: levels stay below 64). */
+#define RAD_SLOT_EMPTY UINT64_MAX
+
+/* Slot of key in g's table: the cell's, or the empty one it would take. */
+static inline RadSlot *slot_find(const RadGrid *g, uint64_t key)
+{
+    size_t h = key_hash(key, g->cap - 1);
+    while (g->slot[h].key != key && g->slot[h].key != RAD_SLOT_EMPTY)
+        h = (h + 1) & (g->cap - 1);
+    return &g->slot[h];
+}
+
+/* A table of cap empty slots (NULL: out of memory). */
+static RadSlot *slots_new(size_t cap)
+{
+    RadSlot *s = pt_malloc(cap * sizeof *s);
+    if (s)
+        for (size_t i = 0; i < cap; i++)
+            s[i] = (RadSlot){RAD_SLOT_EMPTY, 0, 0};
+    return s;
+}
+
+/* Doubles g's table (its cells keep their key, start and len). */
+static bool slots_grow(RadGrid *g)
+{
+    RadSlot *old = g->slot, *s = slots_new(2 * g->cap);
+    if (!s)
+        return false;
+    size_t ocap = g->cap;
+    g->slot = s;
+    g->cap = 2 * ocap;
+    for (size_t i = 0; i < ocap; i++)
+        if (old[i].key != RAD_SLOT_EMPTY)
+            *slot_find(g, old[i].key) = old[i];
+    pt_free(old);
+    return true;
+}
+
+/* A record's place in the scan order: its order-grid cell as (level,
+ * z, y, x) and its index, so that a cell's list holds the records of one
+ * order-grid cell together, those cells in the order a lookup sums them
+ * (but for the key's wrap), and each cell's records in cache order. */
+typedef struct RadSortRec {
+    uint64_t zyx;
+    RadRec r;
+} RadSortRec;
+
+static int sortrec_cmp(const void *a, const void *b)
+{
+    const RadSortRec *x = a, *y = b;
+    if (x->zyx != y->zyx)
+        return x->zyx < y->zyx ? -1 : 1;
+    return (x->r.idx > y->r.idx) - (x->r.idx < y->r.idx);
+}
+
+/* The records of depth d in scan order (NULL: out of memory). */
+static RadRec *grid_records(const RadCache *c, int d, int n)
+{
+    RadSortRec *t = pt_malloc((size_t)n * sizeof *t);
+    RadRec *r = pt_malloc((size_t)n * sizeof *r);
+    if (!t || !r) {
+        pt_free(t);
+        pt_free(r);
+        return NULL;
+    }
+    const uint64_t m = (1u << RAD_KEY_BITS) - 1;
+    int k = 0;
+    for (int i = 0; i < c->n; i++) {
+        if (c->e[i].depth != d)
+            continue;
+        uint64_t key = c->key[i];
+        uint64_t zyx = (key >> (3 * RAD_KEY_BITS)) << (3 * RAD_KEY_BITS) |
+                       (key & m) << (2 * RAD_KEY_BITS) | (key & (m << RAD_KEY_BITS)) |
+                       (key >> (2 * RAD_KEY_BITS) & m);
+        t[k++] = (RadSortRec){zyx, {c->e[i].p, c->e[i].r, c->e[i].n, i}};
+    }
+    qsort(t, (size_t)n, sizeof *t, sortrec_cmp);
+    for (int i = 0; i < n; i++)
+        r[i] = t[i].r;
+    pt_free(t);
+    return r;
+}
+
+/* Fills g with the entries of depth d, boxes under bound a: the records,
+ * then a count of each cell's boxes, then the lists (each in scan order).
+ * False on out-of-memory. */
+static bool grid_fill(RadCache *c, RadGrid *g, int d, double a)
+{
+    g->a = a;
+    for (int i = 0; i < c->n; i++)
+        g->nrec += c->e[i].depth == d;
+    if (g->nrec == 0)
+        return true;
+    g->rec = grid_records(c, d, g->nrec);
+    g->wide = pt_malloc((size_t)g->nrec * sizeof *g->wide);
+    g->cap = 64;
+    while (g->cap < 2 * (size_t)g->nrec)
+        g->cap *= 2;
+    g->slot = slots_new(g->cap);
+    if (!g->rec || !g->wide || !g->slot)
+        return false;
+    uint64_t levels = 0;
+    double dlo[RAD_LEVELS], dhi[RAD_LEVELS];
+    Vec3 cam = c->scene->camera.location;
+    size_t total = 0, used = 0;
+    int64_t lo[3], hi[3];
+    for (int i = 0; i < g->nrec; i++) {
+        const RadRec *r = &g->rec[i];
+        int L = (int)(c->key[r->idx] >> (3 * RAD_KEY_BITS));
+        if (!box_cells(c, r, L, a, lo, hi)) {
+            g->wide[g->nwide++] = (uint32_t)i;
+            continue;
+        }
+        /* The box's reach about the camera distance, widened as the box
+         * is (the distances' rounding is a few ulps of them). */
+        double de = v3_len(v3_sub(r->p, cam)), h = a * r->r;
+        double s = h + h * RAD_BOX_SLACK + de * RAD_BOX_SLACK_ABS;
+        if (!(levels & (1ull << L))) {
+            levels |= 1ull << L;
+            dlo[L] = INFINITY;
+            dhi[L] = -INFINITY;
+        }
+        if (de - s < dlo[L])
+            dlo[L] = de - s;
+        if (de + s > dhi[L])
+            dhi[L] = de + s;
+        for (int64_t z = lo[2]; z <= hi[2]; z++)
+            for (int64_t y = lo[1]; y <= hi[1]; y++)
+                for (int64_t x = lo[0]; x <= hi[0]; x++) {
+                    uint64_t key = cell_key(L, x, y, z);
+                    RadSlot *sl = slot_find(g, key);
+                    if (sl->key != key) {
+                        if (2 * (used + 1) > g->cap) {
+                            if (!slots_grow(g))
+                                return false;
+                            sl = slot_find(g, key);
+                        }
+                        sl->key = key;
+                        used++;
+                    }
+                    sl->len++;
+                    total++;
+                }
+    }
+    if (total > UINT32_MAX)
+        return false;
+    g->list = pt_malloc((total ? total : 1) * sizeof *g->list);
+    if (!g->list)
+        return false;
+    uint32_t at = 0;
+    for (size_t h = 0; h < g->cap; h++) {
+        g->slot[h].start = at;
+        at += g->slot[h].len;
+        g->slot[h].len = 0;
+    }
+    for (int i = 0; i < g->nrec; i++) {
+        int L = (int)(c->key[g->rec[i].idx] >> (3 * RAD_KEY_BITS));
+        if (!box_cells(c, &g->rec[i], L, a, lo, hi))
+            continue;
+        for (int64_t z = lo[2]; z <= hi[2]; z++)
+            for (int64_t y = lo[1]; y <= hi[1]; y++)
+                for (int64_t x = lo[0]; x <= hi[0]; x++) {
+                    RadSlot *sl = slot_find(g, cell_key(L, x, y, z));
+                    g->list[sl->start + sl->len++] = (uint32_t)i;
+                }
+    }
+    for (int L = 0; L < RAD_LEVELS; L++) {
+        if (levels & (1ull << L)) {
+            g->lev[g->nlev] = (unsigned char)L;
+            g->dlo[g->nlev] = dlo[L];
+            g->dhi[g->nlev] = dhi[L];
+            g->nlev++;
+        }
+    }
+    return true;
+}
+
+/* The order grid and the scan grids for the cache as it stands and the
+ * pass kind under way (c->pretrace).  False on out-of-memory (the cache
+ * then has no grids). */
+static bool grids_build(RadCache *c)
+{
+    free_grids(c);
+    if (c->n == 0)
+        return true;
+    if (!order_build(c))
+        return false;
+    int maxd = 0;
+    for (int i = 0; i < c->n; i++)
+        if (c->e[i].depth > maxd)
+            maxd = c->e[i].depth;
+    c->grid = pt_calloc((size_t)maxd + 1, sizeof *c->grid);
+    if (!c->grid) {
+        free_grids(c);
         return false;
     }
-    for (int i = 0; i < c->n; i++) {
-        int L = entry_level(c, &c->e[i]);
-        c->level_mask |= 1ull << L;
-        ki[i] = (KeyIdx){entry_key(c, &c->e[i], L), i};
-    }
-    qsort(ki, (size_t)c->n, sizeof *ki, keyidx_cmp);
-    c->ncells_cap = cap;
-    for (int i = 0; i < c->n;) {
-        int j = i;
-        while (j < c->n && ki[j].key == ki[i].key) {
-            c->order[j] = ki[j].idx;
-            j++;
+    c->ngrid = maxd + 1;
+    /* The bounds radiosity_irradiance uses, computed the same way. */
+    const Radiosity *rs = c->rs;
+    double base = c->pretrace ? rs->error_bound * rs->low_error_factor : rs->error_bound;
+    for (int d = 0; d < c->ngrid; d++) {
+        if (!grid_fill(c, &c->grid[d], d, d > 0 ? ldexp(base, d) : base)) {
+            free_grids(c);
+            return false;
         }
-        /* len 0 marks an empty slot: every stored cell has len >= 1. */
-        size_t h = key_hash(ki[i].key, cap - 1);
-        while (c->cells[h].len)
-            h = (h + 1) & (cap - 1);
-        c->cells[h] = (RadCell){ki[i].key, i, j - i};
-        i = j;
     }
-    pt_free(ki);
+    c->grid_n = c->n;
+    c->grid_pretrace = c->pretrace;
+    c->grid_valid = true;
+    return true;
+}
+
+bool radiosity_pass_begin(RadCache *c, int jobs, bool pretrace)
+{
+    free_jobs(c);
+    c->pretrace = pretrace;
+    if (!c->grid_valid || c->grid_n != c->n || c->grid_pretrace != pretrace)
+        if (!grids_build(c))
+            return false;
+    if (!pretrace)
+        return true;
+    c->jobs = pt_calloc((size_t)jobs, sizeof *c->jobs);
+    if (!c->jobs)
+        return false;
+    c->njobs = jobs;
     return true;
 }
 
@@ -365,51 +714,172 @@ bool radiosity_pass_end(RadCache *c)
         }
     }
     free_jobs(c);
-    return add == 0 ? true : grid_build(c);
+    return true;
 }
 
-/* Sum of weight * irradiance over the entries of `depth` usable at (p, n)
- * under bound a, from the cache and from the job's own list; returns how
- * many were usable. */
-static int gather(const RadCache *c, const RadLocal *l, Vec3 p, Vec3 n, int depth, double a,
-                  Rgb *sum, double *wsum)
+/* ---- lookups --------------------------------------------------------- */
+
+/* A lookup under way: the point, its bound, the usable entries found so
+ * far (in l->use) and, per level of the order grid, the least corner of
+ * the 2 x 2 x 2 cells nearest the point (computed when first needed). */
+typedef struct RadLook {
+    const RadCache *c;
+    RadLocal *l;
+    Vec3 p, n, q; /* q: p - origin */
+    double a;
+    int nuse;
+    uint64_t have;
+    int64_t anc[RAD_LEVELS][3];
+} RadLook;
+
+/* Considers cache record r: if its weight is positive and the order grid
+ * has it in one of the 8 cells nearest the point at its level (those the
+ * order of summation visits), it joins the usable list with its order key
+ * (level, place of its cell among the 8, index).  pre: the distance
+ * pre-test is safe (r's reach a * r->r is at least RAD_REACH_MIN). */
+static inline void look_try(RadLook *k, const RadRec *r, bool pre)
+{
+    if (pre) {
+        Vec3 d = v3_sub(k->p, r->p);
+        double t = k->a * r->r;
+        if (v3_dot(d, d) > t * t * (1.0 + RAD_DIST2_SLACK))
+            return;
+    }
+    double w = weight_at(r->p, r->n, r->r, k->p, k->n, k->a);
+    if (!(w > 0.0))
+        return;
+    const RadCache *c = k->c;
+    uint64_t key = c->key[r->idx];
+    int L = (int)(key >> (3 * RAD_KEY_BITS));
+    if (!(k->have & (1ull << L))) {
+        /* As the 8 cells' corner has always been computed. */
+        double cs = c->lsize[L];
+        k->anc[L][0] = (int64_t)floor(k->q.x / cs - 0.5);
+        k->anc[L][1] = (int64_t)floor(k->q.y / cs - 0.5);
+        k->anc[L][2] = (int64_t)floor(k->q.z / cs - 0.5);
+        k->have |= 1ull << L;
+    }
+    /* The key's coordinates less the corner's, modulo the key's wrap
+     * (the level bits above each field vanish in the mask). */
+    const uint64_t m = (1u << RAD_KEY_BITS) - 1;
+    uint64_t dx = ((key >> (2 * RAD_KEY_BITS)) - (uint64_t)k->anc[L][0]) & m;
+    uint64_t dy = ((key >> RAD_KEY_BITS) - (uint64_t)k->anc[L][1]) & m;
+    uint64_t dz = (key - (uint64_t)k->anc[L][2]) & m;
+    if ((dx | dy | dz) > 1)
+        return;
+    RadLocal *l = k->l;
+    if (k->nuse == l->ucap) {
+        int cap = l->ucap ? 2 * l->ucap : 64;
+        RadUse *u = pt_realloc(l->use, (size_t)cap * sizeof *u);
+        if (!u) {
+            l->nomem = true;
+            return;
+        }
+        l->use = u;
+        l->ucap = cap;
+    }
+    l->use[k->nuse++] =
+        (RadUse){(uint64_t)L << 40 | (dx + 2 * dy + 4 * dz) << 32 | (uint64_t)r->idx, w, r->idx};
+}
+
+static int use_cmp(const void *a, const void *b)
+{
+    const RadUse *x = a, *y = b;
+    return (x->order > y->order) - (x->order < y->order);
+}
+
+/* Sorts u[0 .. n) by order key: by insertion when few (they come nearly
+ * sorted, level by level), else by qsort (the keys are distinct). */
+static void use_sort(RadUse *u, int n)
+{
+    if (n > 64) {
+        qsort(u, (size_t)n, sizeof *u, use_cmp);
+        return;
+    }
+    for (int i = 1; i < n; i++) {
+        RadUse x = u[i];
+        int j = i;
+        for (; j > 0 && u[j - 1].order > x.order; j--)
+            u[j] = u[j - 1];
+        u[j] = x;
+    }
+}
+
+/* The cache's usable entries of depth d: from the scan grid (one cell per
+ * level, the wide list) when its boxes cover bound a, else from all of
+ * the depth's records; left in k->l->use, unsorted. */
+static void look_cache(RadLook *k, int d)
+{
+    const RadCache *c = k->c;
+    const RadGrid *g = &c->grid[d];
+    if (!(k->a <= g->a)) {
+        for (int i = 0; i < g->nrec; i++)
+            look_try(k, &g->rec[i], false);
+        return;
+    }
+    /* The pre-test is safe for the grid's records when the bound is the
+     * one their boxes were made for (the reach is then their box's). */
+    bool pre = k->a == g->a;
+    Vec3 p = k->p, o = c->origin;
+    double dq = v3_len(v3_sub(p, c->scene->camera.location));
+    for (int i = 0; i < g->nlev; i++) {
+        if (!(dq >= g->dlo[i] && dq <= g->dhi[i]))
+            continue;
+        int L = g->lev[i];
+        double inv = c->sinv[L];
+        double tx = scan_coord(p.x, o.x, inv), ty = scan_coord(p.y, o.y, inv),
+               tz = scan_coord(p.z, o.z, inv);
+        if (!(fabs(tx) < RAD_COORD_MAX && fabs(ty) < RAD_COORD_MAX && fabs(tz) < RAD_COORD_MAX))
+            continue;
+        uint64_t key = cell_key(L, floor_small(tx), floor_small(ty), floor_small(tz));
+        const RadSlot *s = slot_find(g, key);
+        if (s->key != key)
+            continue;
+        const uint32_t *list = g->list + s->start;
+        for (uint32_t m = 0; m < s->len; m++)
+            look_try(k, &g->rec[list[m]], pre);
+    }
+    for (int i = 0; i < g->nwide; i++)
+        look_try(k, &g->rec[g->wide[i]], false);
+}
+
+int radiosity_lookup(const RadCache *c, RadLocal *l, Vec3 p, Vec3 n, int depth, double a, Rgb *sum,
+                     double *wsum)
 {
     int found = 0;
-    for (int L = 0; c->ncells_cap && L < RAD_LEVELS; L++) {
-        if (!(c->level_mask & (1ull << L)))
-            continue;
-        double cs = level_size(c, L);
-        Vec3 q = v3_sub(p, c->origin);
-        int64_t ix = (int64_t)floor(q.x / cs - 0.5), iy = (int64_t)floor(q.y / cs - 0.5),
-                iz = (int64_t)floor(q.z / cs - 0.5);
-        for (int k = 0; k < 8; k++) {
-            uint64_t key = cell_key(L, ix + (k & 1), iy + ((k >> 1) & 1), iz + (k >> 2));
-            size_t h = key_hash(key, c->ncells_cap - 1);
-            while (c->cells[h].len && c->cells[h].key != key)
-                h = (h + 1) & (c->ncells_cap - 1);
-            const RadCell *cell = &c->cells[h];
-            for (int m = 0; m < cell->len; m++) {
-                const RadEntry *e = &c->e[c->order[cell->start + m]];
-                if (e->depth != depth)
-                    continue;
-                double w = radiosity_weight(e, p, n, a);
-                if (w > 0.0) {
-                    *sum = rgb_madd(*sum, e->e, w);
-                    *wsum += w;
-                    found++;
-                }
-            }
+    if (depth >= 0 && depth < c->ngrid && c->grid[depth].nrec > 0) {
+        RadLook k; /* anc[] is filled as needed: no initialiser clearing it */
+        k.c = c;
+        k.l = l;
+        k.p = p;
+        k.n = n;
+        k.q = v3_sub(p, c->origin);
+        k.a = a;
+        k.nuse = 0;
+        k.have = 0;
+        look_cache(&k, depth);
+        use_sort(l->use, k.nuse);
+        for (int i = 0; i < k.nuse; i++) {
+            const RadUse *u = &l->use[i];
+            *sum = rgb_madd(*sum, c->e[u->idx].e, u->w);
+            *wsum += u->w;
         }
+        found += k.nuse;
     }
-    for (int i = 0; i < l->n; i++) {
-        const RadEntry *e = &l->e[i];
-        if (e->depth != depth)
-            continue;
-        double w = radiosity_weight(e, p, n, a);
-        if (w > 0.0) {
-            *sum = rgb_madd(*sum, e->e, w);
-            *wsum += w;
-            found++;
+    if (depth >= 0 && depth < l->ndepth) {
+        const RadRecs *rl = &l->depth[depth];
+        for (int i = 0; i < rl->n; i++) {
+            const RadRec *r = &rl->r[i];
+            Vec3 d = v3_sub(p, r->p);
+            double t = a * r->r;
+            if (t >= RAD_REACH_MIN && v3_dot(d, d) > t * t * (1.0 + RAD_DIST2_SLACK))
+                continue;
+            double w = weight_at(r->p, r->n, r->r, p, n, a);
+            if (w > 0.0) {
+                *sum = rgb_madd(*sum, l->e[r->idx].e, w);
+                *wsum += w;
+                found++;
+            }
         }
     }
     return found;
@@ -421,8 +891,8 @@ static double point_hash(Vec3 p)
 {
     uint64_t b[3];
     memcpy(b, &p, sizeof b);
-    uint64_t z = b[0] * 0x9E3779B97F4A7C15ull ^ b[1] * 0xBF58476D1CE4E5B9ull ^
-                 b[2] * 0x94D049BB133111EBull;
+    uint64_t z =
+        b[0] * 0x9E3779B97F4A7C15ull ^ b[1] * 0xBF58476D1CE4E5B9ull ^ b[2] * 0x94D049BB133111EBull;
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     z ^= z >> 31;
@@ -431,8 +901,8 @@ static double point_hash(Vec3 p)
 
 /* A new value at (p, n), bounce `depth`: the mean colour of the sample
  * rays and the harmonic mean distance of what they hit. */
-static RadEntry take_sample(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, Vec3 n,
-                            double tmin, int level, int depth)
+static RadEntry take_sample(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, Vec3 n, double tmin,
+                            int level, int depth)
 {
     const RadCache *c = ctx->rad;
     const Radiosity *rs = c->rs;
@@ -463,8 +933,8 @@ static RadEntry take_sample(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, V
         nrays = 1;
     for (int i = 0; i < nrays; i++) {
         Vec3 dl = radiosity_direction(i, nrays);
-        Ray r = {p, v3_norm(v3_add(v3_add(v3_scale(t1, dl.x), v3_scale(t2, dl.y)),
-                                   v3_scale(n, dl.z)))};
+        Ray r = {
+            p, v3_norm(v3_add(v3_add(v3_scale(t1, dl.x), v3_scale(t2, dl.y)), v3_scale(n, dl.z)))};
         Hit h;
         if (render_nearest(ctx, cnt, &r, tmin, OBJ_NO_RADIOSITY, &h) && h.t > 0.0)
             inv += 1.0 / h.t;
@@ -495,23 +965,47 @@ static RadEntry take_sample(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, V
     return (RadEntry){p, n, e, R, depth};
 }
 
-static void local_push(RadLocal *l, const RadEntry *e)
+bool radiosity_local_add(RadLocal *l, const RadEntry *e)
 {
+    int d = e->depth;
+    if (d < 0)
+        return false;
+    if (d >= l->ndepth) {
+        int nd = d + 1;
+        RadRecs *dl = pt_realloc(l->depth, (size_t)nd * sizeof *dl);
+        if (!dl)
+            goto nomem;
+        memset(dl + l->ndepth, 0, (size_t)(nd - l->ndepth) * sizeof *dl);
+        l->depth = dl;
+        l->ndepth = nd;
+    }
+    RadRecs *rl = &l->depth[d];
+    if (rl->n == rl->cap) {
+        int cap = rl->cap ? 2 * rl->cap : 64;
+        RadRec *nr = pt_realloc(rl->r, (size_t)cap * sizeof *nr);
+        if (!nr)
+            goto nomem;
+        rl->r = nr;
+        rl->cap = cap;
+    }
     if (l->n == l->cap) {
         int cap = l->cap ? 2 * l->cap : 64;
         RadEntry *ne = pt_realloc(l->e, (size_t)cap * sizeof *ne);
-        if (!ne) {
-            l->nomem = true;
-            return;
-        }
+        if (!ne)
+            goto nomem;
         l->e = ne;
         l->cap = cap;
     }
+    rl->r[rl->n++] = (RadRec){e->p, e->r, e->n, l->n};
     l->e[l->n++] = *e;
+    return true;
+nomem:
+    l->nomem = true;
+    return false;
 }
 
-Rgb radiosity_irradiance(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, Vec3 n,
-                         double tmin, int level)
+Rgb radiosity_irradiance(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, Vec3 n, double tmin,
+                         int level)
 {
     const RadCache *c = ctx->rad;
     if (!c || !cnt->rad)
@@ -530,13 +1024,13 @@ Rgb radiosity_irradiance(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, Vec3
     }
     Rgb sum = rgb(0, 0, 0);
     double wsum = 0.0;
-    int found = gather(c, cnt->rad, p, n, depth, a, &sum, &wsum);
+    int found = radiosity_lookup(c, cnt->rad, p, n, depth, a, &sum, &wsum);
     Rgb e;
     if (found >= need && wsum > 0.0) {
         e = rgb_scale(sum, 1.0 / wsum);
     } else {
         RadEntry ne = take_sample(ctx, cnt, p, n, tmin, level, depth);
-        local_push(cnt->rad, &ne);
+        (void)radiosity_local_add(cnt->rad, &ne); /* failure: l->nomem */
         e = ne.e;
     }
     return rgb_scale(e, rs->brightness);

@@ -49,6 +49,10 @@ void radiosity_free(RadCache *c);
 /* Per-thread job storage (NULL: out of memory). */
 RadLocal *radiosity_local_new(void);
 void radiosity_local_free(RadLocal *l);
+/* Appends e to the job's entries (radiosity_irradiance does this for each
+ * value it traces; tests fill caches with it).  False if memory ran out
+ * (then also remembered for radiosity_job_end) or e->depth < 0. */
+bool radiosity_local_add(RadLocal *l, const RadEntry *e);
 
 /* Pretrace mosaic steps in pixels for an image w wide: fills step[] (at
  * most max of them, largest first) and returns the count. */
@@ -56,7 +60,8 @@ int radiosity_pretrace_steps(const Radiosity *r, int w, double *step, int max);
 
 /* Start a pass of `jobs` jobs (pretrace: lookups use the reduced error
  * bound and need nearest_count values; final: any value within the bound
- * is used).  False on out-of-memory. */
+ * is used), rebuilding the lookup grids for the entries and the bound.
+ * False on out-of-memory. */
 bool radiosity_pass_begin(RadCache *c, int jobs, bool pretrace);
 /* Per job, on the thread running it: forget the local entries, and at
  * its end hand them to job slot j (pretrace) or drop them (final).
@@ -64,12 +69,22 @@ bool radiosity_pass_begin(RadCache *c, int jobs, bool pretrace);
  * image stays deterministic only if this never happens). */
 void radiosity_job_begin(RadLocal *l);
 bool radiosity_job_end(RadCache *c, RadLocal *l, int j);
-/* End a pass: the jobs' entries are added in job order and the lookup
- * grid rebuilt, so the cache never depends on the thread count.  False on
- * out-of-memory. */
+/* End a pass: the jobs' entries are added in job order, so the cache
+ * never depends on the thread count.  False on out-of-memory. */
 bool radiosity_pass_end(RadCache *c);
 /* Entries in the cache (statistics, tests). */
 int radiosity_count(const RadCache *c);
+
+/* Adds to *sum and *wsum weight * irradiance and the weight of every
+ * entry of bounce `depth` with a positive weight at (p, n) under bound a
+ * (radiosity_weight): first the cache's, in the order of its lookup grid
+ * (level, then the 2 x 2 x 2 cells nearest p, then cache order: the
+ * rounding of the sums, and so the images, are those of that order),
+ * then the job's own in the order taken.  Returns their number.  l's
+ * scratch may grow (out of memory: l->nomem, some entries missed).  Any a
+ * is served; the bound of the pass under way is the fast one. */
+int radiosity_lookup(const RadCache *c, RadLocal *l, Vec3 p, Vec3 n, int depth, double a, Rgb *sum,
+                     double *wsum);
 
 /* The irradiance arriving at world point p with unit normal n (facing the
  * side the ray came from): interpolated from the cache, or a new value

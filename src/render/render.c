@@ -439,8 +439,8 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         if (rc == PT_OK && (atomic_load(&p.nomem) || !radiosity_pass_end(ctx.rad)))
             rc = fail(err, PT_ERR_NOMEM, "out of memory");
     }
-    if (ctx.rad)
-        (void)radiosity_pass_begin(ctx.rad, 0, false);
+    if (rc == PT_OK && ctx.rad && !radiosity_pass_begin(ctx.rad, 0, false))
+        rc = fail(err, PT_ERR_NOMEM, "out of memory");
     p.jobs = y1 - y0;
     if (rc != PT_OK) {
         /* nothing more to render */
