@@ -935,11 +935,11 @@ static RadEntry take_sample(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, V
         Vec3 dl = radiosity_direction(i, nrays);
         Ray r = {
             p, v3_norm(v3_add(v3_add(v3_scale(t1, dl.x), v3_scale(t2, dl.y)), v3_scale(n, dl.z)))};
-        Hit h;
-        if (render_nearest(ctx, cnt, &r, tmin, OBJ_NO_RADIOSITY, &h) && h.t > 0.0)
-            inv += 1.0 / h.t;
-        double tr;
-        Rgb col = render_trace(ctx, cnt, &r, tmin, level + 1, 1.0, &air, OBJ_NO_RADIOSITY, &tr);
+        double tr, th;
+        Rgb col =
+            render_trace_hit(ctx, cnt, &r, tmin, level + 1, 1.0, &air, OBJ_NO_RADIOSITY, &tr, &th);
+        if (th < INFINITY && th > 0.0)
+            inv += 1.0 / th;
         if (rs->max_sample > 0.0) {
             double m = rgb_max(col);
             if (m > rs->max_sample)

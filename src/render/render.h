@@ -90,6 +90,12 @@ Sample render_sample_at(const RenderCtx *ctx, RenderCounters *cnt, double px, do
 Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                  int level, double weight, const MediumStack *media, unsigned skip_flags,
                  double *trans);
+/* render_trace that also gives the ray parameter t of the first hit,
+ * render_nearest's (infinite when the ray met nothing), saving a second
+ * search for it. */
+Rgb render_trace_hit(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                     int level, double weight, const MediumStack *media, unsigned skip_flags,
+                     double *trans, double *thit);
 
 /* Start (tmin) of a ray leaving point p that was reached by a parent ray of
  * length tparent: RENDER_TMIN_REL * (max |p_i| + tparent). */

@@ -364,36 +364,48 @@ Rgb render_interior_fade(const Interior *in, double dist, Rgb col)
 
 static Rgb trace_hit(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                      int level, double weight, const MediumStack *media, unsigned skip_flags,
-                     double *trans, double *dist);
+                     double *trans, double *thit);
+
+Rgb render_trace_hit(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
+                     int level, double weight, const MediumStack *media, unsigned skip_flags,
+                     double *trans, double *thit)
+{
+    double t;
+    Rgb col = trace_hit(ctx, cnt, r, tmin, level, weight, media, skip_flags, trans, &t);
+    if (thit)
+        *thit = t;
+    if (!media->n)
+        return col;
+    double dist = t < INFINITY ? t * v3_len(r->d) : INFINITY;
+    return render_interior_fade(media->in[media->n - 1], dist, col);
+}
 
 Rgb render_trace(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                  int level, double weight, const MediumStack *media, unsigned skip_flags,
                  double *trans)
 {
-    double dist;
-    Rgb col = trace_hit(ctx, cnt, r, tmin, level, weight, media, skip_flags, trans, &dist);
-    return media->n ? render_interior_fade(media->in[media->n - 1], dist, col) : col;
+    return render_trace_hit(ctx, cnt, r, tmin, level, weight, media, skip_flags, trans, NULL);
 }
 
-/* render_trace without the interior's fade; *dist: how far the ray went
- * (infinite when it met nothing). */
+/* render_trace without the interior's fade; *thit: the ray parameter t of
+ * its first hit (infinite when it met nothing). */
 static Rgb trace_hit(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, double tmin,
                      int level, double weight, const MediumStack *media, unsigned skip_flags,
-                     double *trans, double *dist)
+                     double *trans, double *thit)
 {
     const Scene *s = ctx->scene;
     cnt->rays++;
     Hit h;
     /* Fog lies over segments through the air only (not inside objects). */
     bool fog = s->n_fogs > 0 && media->n == 0 && !ctx->fog_off;
-    *dist = INFINITY;
+    *thit = INFINITY;
     if (!render_nearest(ctx, cnt, r, tmin, skip_flags, &h)) {
         /* Premultiplied by alpha, as pt_render's buffer is (povtrace.h). */
         Rgb bg = atmos_background(s, r->d, trans);
         return fog ? atmos_fog(s, r, INFINITY, bg, trans) : bg;
     }
     const Object *o = h.obj;
-    *dist = h.t * v3_len(r->d);
+    *thit = h.t;
     Vec3 p = v3_madd(r->o, r->d, h.t);
     Vec3 n = object_normal(&h, p);
     bool entering = v3_dot(n, r->d) < 0.0;
