@@ -102,6 +102,10 @@
  * full test (radiosity_weight, a few ulps of rounding) would keep. */
 #define RAD_DIST2_SLACK 1e-6
 
+/* Bounce depths whose sample directions are tabled by radiosity_new
+ * (deeper ones, if recursion_limit allowed them, are computed per ray). */
+#define RAD_DIR_DEPTHS 32
+
 /* An entry as a lookup scans it; its colour and order key are read only
  * for the entries of positive weight.  idx: its place in RadCache.e (or
  * RadLocal.e for a job's entries). */
@@ -175,6 +179,9 @@ typedef struct RadGrid {
 struct RadCache {
     const Scene *scene;
     const Radiosity *rs;
+    /* dir[d][i] = radiosity_direction(i, sample_rays(rs, d)) for d below
+     * recursion_limit and RAD_DIR_DEPTHS (saves a sincos per ray). */
+    Vec3 *dir[RAD_DIR_DEPTHS];
     RadEntry *e;
     int n, cap;
     /* The order grid over e[]: entry i lies in cell key[i] (level and
@@ -231,6 +238,15 @@ double radiosity_weight(const RadEntry *e, Vec3 p, Vec3 n, double a)
     return weight_at(e->p, e->n, e->r, p, n, a);
 }
 
+/* Sample rays of a new value at bounce `depth`: half as many per bounce
+ * deeper (measured: POV-Ray's statistics for count 300, recursion_limit 2
+ * give 300 rays per depth-0 value and 150 per depth-1 value), at least 1. */
+static int sample_rays(const Radiosity *rs, int depth)
+{
+    int nrays = rs->count >> depth;
+    return nrays < 1 ? 1 : nrays;
+}
+
 RadCache *radiosity_new(const Scene *s, bool *nomem)
 {
     *nomem = false;
@@ -244,6 +260,17 @@ RadCache *radiosity_new(const Scene *s, bool *nomem)
     }
     c->scene = s;
     c->rs = rs;
+    for (int d = 0; d < rs->recursion_limit && d < RAD_DIR_DEPTHS; d++) {
+        int n = sample_rays(rs, d);
+        c->dir[d] = pt_malloc((size_t)n * sizeof *c->dir[d]);
+        if (!c->dir[d]) {
+            radiosity_free(c);
+            *nomem = true;
+            return NULL;
+        }
+        for (int i = 0; i < n; i++)
+            c->dir[d][i] = radiosity_direction(i, n);
+    }
     return c;
 }
 
@@ -280,6 +307,8 @@ void radiosity_free(RadCache *c)
         return;
     free_jobs(c);
     free_grids(c);
+    for (int d = 0; d < RAD_DIR_DEPTHS; d++)
+        pt_free(c->dir[d]);
     pt_free(c->e);
     pt_free(c);
 }
@@ -925,14 +954,10 @@ static RadEntry take_sample(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, V
     double inv = 0.0;
     int saved = cnt->rad_depth;
     cnt->rad_depth = depth + 1;
-    /* Half the rays per bounce deeper (measured: POV-Ray's statistics for
-     * count 300, recursion_limit 2 give 300 rays per depth-0 value and
-     * 150 per depth-1 value). */
-    int nrays = rs->count >> depth;
-    if (nrays < 1)
-        nrays = 1;
+    int nrays = sample_rays(rs, depth);
+    const Vec3 *dir = depth < RAD_DIR_DEPTHS ? c->dir[depth] : NULL;
     for (int i = 0; i < nrays; i++) {
-        Vec3 dl = radiosity_direction(i, nrays);
+        Vec3 dl = dir ? dir[i] : radiosity_direction(i, nrays);
         Ray r = {
             p, v3_norm(v3_add(v3_add(v3_scale(t1, dl.x), v3_scale(t2, dl.y)), v3_scale(n, dl.z)))};
         double tr, th;
