@@ -114,6 +114,7 @@ typedef struct RadRec {
     double r;
     Vec3 n;
     int idx;
+    double t2; /* scan grids: (a * r)^2 (1 + RAD_DIST2_SLACK), a the grid's */
 } RadRec;
 
 /* A job's records of one bounce depth, in the order taken. */
@@ -563,7 +564,7 @@ static RadRec *grid_records(const RadCache *c, int d, int n)
         uint64_t zyx = (key >> (3 * RAD_KEY_BITS)) << (3 * RAD_KEY_BITS) |
                        (key & m) << (2 * RAD_KEY_BITS) | (key & (m << RAD_KEY_BITS)) |
                        (key >> (2 * RAD_KEY_BITS) & m);
-        t[k++] = (RadSortRec){zyx, {c->e[i].p, c->e[i].r, c->e[i].n, i}};
+        t[k++] = (RadSortRec){zyx, {c->e[i].p, c->e[i].r, c->e[i].n, i, 0.0}};
     }
     qsort(t, (size_t)n, sizeof *t, sortrec_cmp);
     for (int i = 0; i < n; i++)
@@ -590,6 +591,11 @@ static bool grid_fill(RadCache *c, RadGrid *g, int d, double a)
     g->slot = slots_new(g->cap);
     if (!g->rec || !g->wide || !g->slot)
         return false;
+    for (int i = 0; i < g->nrec; i++) {
+        /* The pre-test's bound under the grid's a (look_try). */
+        double t = a * g->rec[i].r;
+        g->rec[i].t2 = t * t * (1.0 + RAD_DIST2_SLACK);
+    }
     uint64_t levels = 0;
     double dlo[RAD_LEVELS], dhi[RAD_LEVELS];
     Vec3 cam = c->scene->camera.location;
@@ -757,21 +763,30 @@ typedef struct RadLook {
     Vec3 p, n, q; /* q: p - origin */
     double a;
     int nuse;
+    /* direct: usable entries are summed into sum, wsum as they come, which
+     * is their order while their keys rise (past the last one, `last`);
+     * broken: one came out of order (the lookup then starts again listing
+     * them in l->use for sorting). */
+    bool direct, broken;
+    uint64_t last;
+    Rgb sum;
+    double wsum;
     uint64_t have;
     int64_t anc[RAD_LEVELS][3];
 } RadLook;
 
 /* Considers cache record r: if its weight is positive and the order grid
  * has it in one of the 8 cells nearest the point at its level (those the
- * order of summation visits), it joins the usable list with its order key
- * (level, place of its cell among the 8, index).  pre: the distance
- * pre-test is safe (r's reach a * r->r is at least RAD_REACH_MIN). */
+ * order of summation visits), it is summed (direct) or joins the usable
+ * list with its order key (level, place of its cell among the 8, index).
+ * pre: the distance pre-test is safe (the bound is the grid's, whose
+ * boxes all have a reach of at least RAD_REACH_MIN); r->t2 is then the
+ * square of its reach, widened by RAD_DIST2_SLACK. */
 static inline void look_try(RadLook *k, const RadRec *r, bool pre)
 {
     if (pre) {
         Vec3 d = v3_sub(k->p, r->p);
-        double t = k->a * r->r;
-        if (v3_dot(d, d) > t * t * (1.0 + RAD_DIST2_SLACK))
+        if (v3_dot(d, d) > r->t2)
             return;
     }
     double w = weight_at(r->p, r->n, r->r, k->p, k->n, k->a);
@@ -796,6 +811,18 @@ static inline void look_try(RadLook *k, const RadRec *r, bool pre)
     uint64_t dz = (key - (uint64_t)k->anc[L][2]) & m;
     if ((dx | dy | dz) > 1)
         return;
+    uint64_t order = (uint64_t)L << 40 | (dx + 2 * dy + 4 * dz) << 32 | (uint64_t)r->idx;
+    if (k->direct) {
+        if (order < k->last) {
+            k->broken = true;
+            return;
+        }
+        k->last = order;
+        k->sum = rgb_madd(k->sum, c->e[r->idx].e, w);
+        k->wsum += w;
+        k->nuse++;
+        return;
+    }
     RadLocal *l = k->l;
     if (k->nuse == l->ucap) {
         int cap = l->ucap ? 2 * l->ucap : 64;
@@ -807,8 +834,7 @@ static inline void look_try(RadLook *k, const RadRec *r, bool pre)
         l->use = u;
         l->ucap = cap;
     }
-    l->use[k->nuse++] =
-        (RadUse){(uint64_t)L << 40 | (dx + 2 * dy + 4 * dz) << 32 | (uint64_t)r->idx, w, r->idx};
+    l->use[k->nuse++] = (RadUse){order, w, r->idx};
 }
 
 static int use_cmp(const void *a, const void *b)
@@ -886,12 +912,29 @@ int radiosity_lookup(const RadCache *c, RadLocal *l, Vec3 p, Vec3 n, int depth, 
         k.a = a;
         k.nuse = 0;
         k.have = 0;
+        /* Summed as found unless the every-lookup list (scanned last,
+         * whatever its levels) has members. */
+        k.direct = c->grid[depth].nwide == 0;
+        k.broken = false;
+        k.last = 0;
+        k.sum = *sum;
+        k.wsum = *wsum;
         look_cache(&k, depth);
-        use_sort(l->use, k.nuse);
-        for (int i = 0; i < k.nuse; i++) {
-            const RadUse *u = &l->use[i];
-            *sum = rgb_madd(*sum, c->e[u->idx].e, u->w);
-            *wsum += u->w;
+        if (k.direct && !k.broken) {
+            *sum = k.sum;
+            *wsum = k.wsum;
+        } else {
+            if (k.direct) { /* out of order: again, listing them */
+                k.direct = false;
+                k.nuse = 0;
+                look_cache(&k, depth);
+            }
+            use_sort(l->use, k.nuse);
+            for (int i = 0; i < k.nuse; i++) {
+                const RadUse *u = &l->use[i];
+                *sum = rgb_madd(*sum, c->e[u->idx].e, u->w);
+                *wsum += u->w;
+            }
         }
         found += k.nuse;
     }
@@ -1021,7 +1064,7 @@ bool radiosity_local_add(RadLocal *l, const RadEntry *e)
         l->e = ne;
         l->cap = cap;
     }
-    rl->r[rl->n++] = (RadRec){e->p, e->r, e->n, l->n};
+    rl->r[rl->n++] = (RadRec){e->p, e->r, e->n, l->n, 0.0};
     l->e[l->n++] = *e;
     return true;
 nomem:
