@@ -216,8 +216,10 @@ Vec3 radiosity_direction(int i, int n)
 }
 
 /* Ward's weight of an entry at ep, unit normal en, radius er (the one
- * arithmetic of radiosity_weight, shared by the lookups). */
-static inline double weight_at(Vec3 ep, Vec3 en, double er, Vec3 p, Vec3 n, double a)
+ * arithmetic of radiosity_weight, shared by the lookups), given 1 / a and
+ * RAD_EPS_MIN * a. */
+static inline double weight_k(Vec3 ep, Vec3 en, double er, Vec3 p, Vec3 n, double a, double inv_a,
+                              double eps_min)
 {
     Vec3 d = v3_sub(p, ep);
     double dist = v3_len(d);
@@ -229,9 +231,16 @@ static inline double weight_at(Vec3 ep, Vec3 en, double er, Vec3 p, Vec3 n, doub
         return 0.0;
     if (v3_dot(d, v3_add(n, en)) * 0.5 < -RAD_FRONT_TOL * er)
         return 0.0;
-    if (eps < RAD_EPS_MIN * a)
-        eps = RAD_EPS_MIN * a;
-    return 1.0 / eps - 1.0 / a;
+    if (eps < eps_min)
+        eps = eps_min;
+    return 1.0 / eps - inv_a;
+}
+
+/* weight_k with its constants: 1 / a and RAD_EPS_MIN * a (computed once
+ * per lookup by the scans, the same values). */
+static inline double weight_at(Vec3 ep, Vec3 en, double er, Vec3 p, Vec3 n, double a)
+{
+    return weight_k(ep, en, er, p, n, a, 1.0 / a, RAD_EPS_MIN * a);
 }
 
 double radiosity_weight(const RadEntry *e, Vec3 p, Vec3 n, double a)
@@ -760,8 +769,8 @@ bool radiosity_pass_end(RadCache *c)
 typedef struct RadLook {
     const RadCache *c;
     RadLocal *l;
-    Vec3 p, n, q; /* q: p - origin */
-    double a;
+    Vec3 p, n, q;             /* q: p - origin */
+    double a, inv_a, eps_min; /* the bound, 1 / a, RAD_EPS_MIN * a */
     int nuse;
     /* direct: usable entries are summed into sum, wsum as they come, which
      * is their order while their keys rise (past the last one, `last`);
@@ -778,18 +787,10 @@ typedef struct RadLook {
 /* Considers cache record r: if its weight is positive and the order grid
  * has it in one of the 8 cells nearest the point at its level (those the
  * order of summation visits), it is summed (direct) or joins the usable
- * list with its order key (level, place of its cell among the 8, index).
- * pre: the distance pre-test is safe (the bound is the grid's, whose
- * boxes all have a reach of at least RAD_REACH_MIN); r->t2 is then the
- * square of its reach, widened by RAD_DIST2_SLACK. */
-static inline void look_try(RadLook *k, const RadRec *r, bool pre)
+ * list with its order key (level, place of its cell among the 8, index). */
+static inline void look_try(RadLook *k, const RadRec *r)
 {
-    if (pre) {
-        Vec3 d = v3_sub(k->p, r->p);
-        if (v3_dot(d, d) > r->t2)
-            return;
-    }
-    double w = weight_at(r->p, r->n, r->r, k->p, k->n, k->a);
+    double w = weight_k(r->p, r->n, r->r, k->p, k->n, k->a, k->inv_a, k->eps_min);
     if (!(w > 0.0))
         return;
     const RadCache *c = k->c;
@@ -869,12 +870,15 @@ static void look_cache(RadLook *k, int d)
     const RadGrid *g = &c->grid[d];
     if (!(k->a <= g->a)) {
         for (int i = 0; i < g->nrec; i++)
-            look_try(k, &g->rec[i], false);
+            look_try(k, &g->rec[i]);
         return;
     }
-    /* The pre-test is safe for the grid's records when the bound is the
-     * one their boxes were made for (the reach is then their box's). */
+    /* The distance pre-test is safe when the bound is the one the boxes
+     * were made for (the grid's, whose boxes all reach at least
+     * RAD_REACH_MIN): r->t2 is then the square of r's reach, widened by
+     * RAD_DIST2_SLACK. */
     bool pre = k->a == g->a;
+    const RadRec *rec = g->rec;
     Vec3 p = k->p, o = c->origin;
     double dq = v3_len(v3_sub(p, c->scene->camera.location));
     for (int i = 0; i < g->nlev; i++) {
@@ -891,11 +895,22 @@ static void look_cache(RadLook *k, int d)
         if (s->key != key)
             continue;
         const uint32_t *list = g->list + s->start;
-        for (uint32_t m = 0; m < s->len; m++)
-            look_try(k, &g->rec[list[m]], pre);
+        uint32_t len = s->len;
+        if (!pre) {
+            for (uint32_t m = 0; m < len; m++)
+                look_try(k, &rec[list[m]]);
+            continue;
+        }
+        for (uint32_t m = 0; m < len; m++) {
+            const RadRec *r = &rec[list[m]];
+            Vec3 dd = v3_sub(p, r->p);
+            if (v3_dot(dd, dd) > r->t2)
+                continue;
+            look_try(k, r);
+        }
     }
     for (int i = 0; i < g->nwide; i++)
-        look_try(k, &g->rec[g->wide[i]], false);
+        look_try(k, &rec[g->wide[i]]);
 }
 
 int radiosity_lookup(const RadCache *c, RadLocal *l, Vec3 p, Vec3 n, int depth, double a, Rgb *sum,
@@ -910,6 +925,8 @@ int radiosity_lookup(const RadCache *c, RadLocal *l, Vec3 p, Vec3 n, int depth, 
         k.n = n;
         k.q = v3_sub(p, c->origin);
         k.a = a;
+        k.inv_a = 1.0 / a;
+        k.eps_min = RAD_EPS_MIN * a;
         k.nuse = 0;
         k.have = 0;
         /* Summed as found unless the every-lookup list (scanned last,
