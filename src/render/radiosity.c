@@ -111,10 +111,10 @@
  * RadLocal.e for a job's entries). */
 typedef struct RadRec {
     Vec3 p;
-    double r;
+    double t2; /* scan grids: (a * r)^2 (1 + RAD_DIST2_SLACK), a the grid's */
+    double r;  /* (p and t2 first: the pre-test reads one cache line) */
     Vec3 n;
     int idx;
-    double t2; /* scan grids: (a * r)^2 (1 + RAD_DIST2_SLACK), a the grid's */
 } RadRec;
 
 /* A job's records of one bounce depth, in the order taken. */
@@ -573,7 +573,7 @@ static RadRec *grid_records(const RadCache *c, int d, int n)
         uint64_t zyx = (key >> (3 * RAD_KEY_BITS)) << (3 * RAD_KEY_BITS) |
                        (key & m) << (2 * RAD_KEY_BITS) | (key & (m << RAD_KEY_BITS)) |
                        (key >> (2 * RAD_KEY_BITS) & m);
-        t[k++] = (RadSortRec){zyx, {c->e[i].p, c->e[i].r, c->e[i].n, i, 0.0}};
+        t[k++] = (RadSortRec){zyx, {.p = c->e[i].p, .r = c->e[i].r, .n = c->e[i].n, .idx = i}};
     }
     qsort(t, (size_t)n, sizeof *t, sortrec_cmp);
     for (int i = 0; i < n; i++)
@@ -1081,7 +1081,7 @@ bool radiosity_local_add(RadLocal *l, const RadEntry *e)
         l->e = ne;
         l->cap = cap;
     }
-    rl->r[rl->n++] = (RadRec){e->p, e->r, e->n, l->n, 0.0};
+    rl->r[rl->n++] = (RadRec){.p = e->p, .r = e->r, .n = e->n, .idx = l->n};
     l->e[l->n++] = *e;
     return true;
 nomem:
