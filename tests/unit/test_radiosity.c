@@ -309,7 +309,7 @@ static RadEntry rnd_entry(Vec3 cam, double size)
  * entries: each equal to the brute-force scan to the last bit. */
 static void test_lookup(int n, double size, double eb, double lef, int nq)
 {
-    char what[160];
+    char what[200];
     Radiosity rs = {.error_bound = eb, .low_error_factor = lef, .recursion_limit = 3};
     Scene s;
     memset(&s, 0, sizeof s);
@@ -344,7 +344,7 @@ static void test_lookup(int n, double size, double eb, double lef, int nq)
     for (int pass = 0; pass < 2; pass++) {
         bool pre = pass == 0;
         check(radiosity_pass_begin(c, 1, pre), "lookup: pass begins");
-        int same = 0, used = 0, fast = 0;
+        int same = 0, used = 0, fast = 0, edges = 0;
         for (int q = 0; q < nq; q++) {
             /* Near an entry (most lookups), or anywhere. */
             const RadEntry *near = &e[(int)(rnd() * n)];
@@ -360,6 +360,16 @@ static void test_lookup(int n, double size, double eb, double lef, int nq)
             if (q % 5 == 4)
                 a *= q % 2 ? 0.5 : 1.5; /* not the pass's: the slow paths */
             fast += q % 5 != 4;
+            int edge = q % 11 == 0 && depth == near->depth;
+            if (edge) {
+                /* At the edge of the entry's reach, in its plane: its
+                 * weight is just positive, or just 0. */
+                Vec3 u = v3_norm(v3_cross(near->n, rnd_unit()));
+                double f = 1.0 + (rnd() - 0.5) * 1e-13;
+                p = v3_add(near->p, v3_scale(u, a * near->r * f));
+                nn = near->n;
+                edges++;
+            }
             if (q % 3 == 0 && nloc < 40) {
                 /* A value the job took. */
                 loc[nloc] = rnd_entry(s.camera.location, size);
@@ -376,9 +386,9 @@ static void test_lookup(int n, double size, double eb, double lef, int nq)
             used += f2;
         }
         snprintf(what, sizeof what,
-                 "lookup n=%d eb=%g %s: %d of %d lookups (%d fast) equal brute force (%d values "
-                 "used)",
-                 n, eb, pre ? "pretrace" : "final", same, nq, fast, used);
+                 "lookup n=%d eb=%g %s: %d of %d lookups (%d fast, %d at an entry's reach) "
+                 "equal brute force (%d values used)",
+                 n, eb, pre ? "pretrace" : "final", same, nq, fast, edges, used);
         check(same == nq && used > 2 * nq, what);
     }
     check(bad == 0, "lookup: job entries added");
