@@ -202,8 +202,10 @@ struct RadCache {
     int ngrid;
     int grid_n;
     bool grid_pretrace, grid_valid;
-    /* The pass under way. */
+    /* The pass under way, and its error bound per depth below
+     * RAD_DIR_DEPTHS (pass_bound). */
     bool pretrace;
+    double bound[RAD_DIR_DEPTHS];
     RadJob *jobs;
     int njobs;
 };
@@ -681,6 +683,15 @@ static bool grid_fill(RadCache *c, RadGrid *g, int d, double a)
     return true;
 }
 
+/* The error bound of the pass under way at bounce `depth`: error_bound,
+ * times low_error_factor in the pretrace, times 2^depth (RAD_DEEP_BOUND). */
+static double pass_bound(const RadCache *c, int depth)
+{
+    const Radiosity *rs = c->rs;
+    double a = c->pretrace ? rs->error_bound * rs->low_error_factor : rs->error_bound;
+    return depth > 0 ? ldexp(a, depth) : a;
+}
+
 /* The order grid and the scan grids for the cache as it stands and the
  * pass kind under way (c->pretrace).  False on out-of-memory (the cache
  * then has no grids). */
@@ -701,11 +712,8 @@ static bool grids_build(RadCache *c)
         return false;
     }
     c->ngrid = maxd + 1;
-    /* The bounds radiosity_irradiance uses, computed the same way. */
-    const Radiosity *rs = c->rs;
-    double base = c->pretrace ? rs->error_bound * rs->low_error_factor : rs->error_bound;
     for (int d = 0; d < c->ngrid; d++) {
-        if (!grid_fill(c, &c->grid[d], d, d > 0 ? ldexp(base, d) : base)) {
+        if (!grid_fill(c, &c->grid[d], d, pass_bound(c, d))) {
             free_grids(c);
             return false;
         }
@@ -720,6 +728,8 @@ bool radiosity_pass_begin(RadCache *c, int jobs, bool pretrace)
 {
     free_jobs(c);
     c->pretrace = pretrace;
+    for (int d = 0; d < RAD_DIR_DEPTHS; d++)
+        c->bound[d] = pass_bound(c, d);
     if (!c->grid_valid || c->grid_n != c->n || c->grid_pretrace != pretrace)
         if (!grids_build(c))
             return false;
@@ -1099,14 +1109,9 @@ Rgb radiosity_irradiance(const RenderCtx *ctx, RenderCounters *cnt, Vec3 p, Vec3
     int depth = cnt->rad_depth;
     if (depth >= rs->recursion_limit)
         return rgb(0, 0, 0);
-    double a = c->pretrace ? rs->error_bound * rs->low_error_factor : rs->error_bound;
-    int need = c->pretrace || rs->always_sample ? rs->nearest_count : 1;
-    if (depth > 0) {
-        /* Deeper bounces: one value suffices and the bound doubles per
-         * bounce (RAD_DEEP_BOUND). */
-        a = ldexp(a, depth);
-        need = 1;
-    }
+    double a = depth < RAD_DIR_DEPTHS ? c->bound[depth] : pass_bound(c, depth);
+    /* Deeper bounces: one value suffices (RAD_DEEP_BOUND). */
+    int need = depth > 0 ? 1 : c->pretrace || rs->always_sample ? rs->nearest_count : 1;
     Rgb sum = rgb(0, 0, 0);
     double wsum = 0.0;
     int found = radiosity_lookup(c, cnt->rad, p, n, depth, a, &sum, &wsum);
