@@ -71,13 +71,13 @@
 /* The scan grid's cells at level L are cell0 * 2^L / 2^RAD_SCAN_SPLIT
  * wide: a quarter of the order grid's, so that an entry's box (its reach
  * is a quarter to a half of its level's cell) is 2 to 4 of them wide.
- * Measured on scenes/radiosity_emission.pov (callgrind, whole render):
- * halves 5.16 G instructions, quarters 4.78 G, eighths 4.79 G (and twice
- * the lists' memory). */
+ * Measured on scenes/radiosity_emission.pov (callgrind, whole render,
+ * when the scan grids came): halves 5.16 G instructions, quarters 4.78 G,
+ * eighths 4.79 G (with several times the lists' memory). */
 #define RAD_SCAN_SPLIT 2
 /* Most scan cells an entry's box may span per axis: at most 2^SPLIT of
- * them wide (its reach is at most a quarter of its level's cell), so it
- * touches 2^SPLIT + 2; wider boxes (the top level's, and those of a
+ * them wide (its reach is at most half its level's cell), so it touches
+ * 2^SPLIT + 2 at most, with the slack; wider boxes (the top level's, and those of a
  * pretrace bound above error_bound) and entries with no finite box go to
  * a list every lookup scans. */
 #define RAD_SPAN_MAX ((1 << RAD_SCAN_SPLIT) + 2)
