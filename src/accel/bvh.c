@@ -221,14 +221,30 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     for (int i = 0; i < b->n_unbounded; i++)
         if (!(b->unbounded[i]->flags & skip_flags) && visit(ctx, b->unbounded[i]))
             return true;
-    RayBox p = raybox_pre(r->o, r->d);
+    RayBox p;
     if (b->flat) {
-        for (int i = 0; i < b->n_prims; i++)
-            if (!(b->objs[i]->flags & skip_flags) &&
-                own_box_hit(b->objs[i], &b->boxes[i], &p, tmin, tmax) && visit(ctx, b->objs[i]))
+        /* The ray's slab data only once a box is tested: spheres and the
+         * infinite boxes of unbounded objects (bbox_infinite()'s, which
+         * meet every ray) need none (a shaft list may hold nothing else). */
+        bool have_p = false;
+        for (int i = 0; i < b->n_prims; i++) {
+            const Object *o = b->objs[i];
+            if (o->flags & skip_flags)
+                continue;
+            if (o->cls != &sphere_class && !(b->boxes[i].lo.x <= -DBL_MAX)) {
+                if (!have_p) {
+                    p = raybox_pre(r->o, r->d);
+                    have_p = true;
+                }
+                if (!raybox_hit_d(&p, b->boxes[i].lo, b->boxes[i].hi, tmin, tmax))
+                    continue;
+            }
+            if (visit(ctx, o))
                 return true;
+        }
         return false;
     }
+    p = raybox_pre(r->o, r->d);
     if (b->n_nodes == 0)
         return false;
     uint32_t stack[BVH_STACK];
@@ -251,6 +267,231 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
         }
     }
     return false;
+}
+
+/* Padding of shafts and of the boxes tested against them, relative to
+ * the largest |coordinate| involved.  It must exceed everything by which a
+ * crossing bvh_segment would report can lie outside the box tested: the
+ * slab test's slack (RAYBOX_SLACK, 1e-9 of t), the rounding of the feeler's
+ * end point and of the side tests below (some 1e-16), and a shape's own
+ * error in placing its hit (1e-6 is far above all of them, and far below
+ * any gap between objects that culling could use). */
+#define BVH_SHAFT_PAD 1e-6
+/* Floor of the scale, for a shaft and boxes all at the origin. */
+#define BVH_SHAFT_TINY 1e-300
+
+static double shaft_absmax(const double v[3], double m)
+{
+    for (int a = 0; a < 3; a++)
+        m = fabs(v[a]) > m ? fabs(v[a]) : m;
+    return m;
+}
+
+void bvh_shaft_init(BvhShaft *s, Vec3 p, Vec3 lo, Vec3 hi, double tmin)
+{
+    s->tmin = tmin;
+    const double pp[3] = {p.x, p.y, p.z}, l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+    double m = shaft_absmax(pp, shaft_absmax(l, shaft_absmax(h, BVH_SHAFT_TINY)));
+    double pad = BVH_SHAFT_PAD * m;
+    s->scale = m;
+    for (int a = 0; a < 3; a++) {
+        s->p[a] = pp[a];
+        s->lo[a] = l[a] - pad;
+        s->hi[a] = h[a] + pad;
+        s->hlo[a] = pp[a] < s->lo[a] ? pp[a] : s->lo[a];
+        s->hhi[a] = pp[a] > s->hi[a] ? pp[a] : s->hi[a];
+    }
+}
+
+/* May box [lo, hi] (world, finite or not) meet shaft s?  False only when
+ * a plane separates them.  The hull of a point and a box and a box are
+ * convex polytopes whose faces and edges are either parallel to an axis or
+ * run from p to a corner of s's box; so every candidate separating axis of
+ * the separating axis theorem is perpendicular to a coordinate axis, and
+ * the test is exact (before padding) when done on the three projections
+ * along the axes: in each, the hull's box, and the lines from p through
+ * each corner of the light box that have the whole light box on one side. */
+static bool shaft_box(const BvhShaft *s, const double lo[3], const double hi[3])
+{
+    double m = s->scale;
+    for (int a = 0; a < 3; a++) {
+        if (!(fabs(lo[a]) < DBL_MAX / 4) || !(fabs(hi[a]) < DBL_MAX / 4))
+            return true; /* unbounded (or NaN): no test */
+        m = fabs(lo[a]) > m ? fabs(lo[a]) : m;
+        m = fabs(hi[a]) > m ? fabs(hi[a]) : m;
+    }
+    double pad = BVH_SHAFT_PAD * m, blo[3], bhi[3];
+    for (int a = 0; a < 3; a++) {
+        blo[a] = lo[a] - pad;
+        bhi[a] = hi[a] + pad;
+        if (bhi[a] < s->hlo[a] || blo[a] > s->hhi[a])
+            return false;
+    }
+    for (int k = 0; k < 3; k++) {
+        int i = (k + 1) % 3, j = (k + 2) % 3;
+        const double lx[2] = {s->lo[i] - s->p[i], s->hi[i] - s->p[i]};
+        const double ly[2] = {s->lo[j] - s->p[j], s->hi[j] - s->p[j]};
+        const double bx[2] = {blo[i] - s->p[i], bhi[i] - s->p[i]};
+        const double by[2] = {blo[j] - s->p[j], bhi[j] - s->p[j]};
+        for (int c = 0; c < 4; c++) {
+            /* The line through p along (cx, cy); side(x, y) = cx y - cy x. */
+            double cx = lx[c & 1], cy = ly[c >> 1];
+            double smin = INFINITY, smax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
+            for (int q = 0; q < 4; q++) {
+                double sl = cx * ly[q >> 1] - cy * lx[q & 1];
+                double sb = cx * by[q >> 1] - cy * bx[q & 1];
+                smin = sl < smin ? sl : smin;
+                smax = sl > smax ? sl : smax;
+                bmin = sb < bmin ? sb : bmin;
+                bmax = sb > bmax ? sb : bmax;
+            }
+            if ((smax <= 0.0 && bmin > 0.0) || (smin >= 0.0 && bmax < 0.0))
+                return false;
+        }
+    }
+    return true;
+}
+
+/* Bound on the relative rounding of the plane's dist - n.p as
+ * plane_intersect computes it (three roundings, 3.3e-16 of the sum of the
+ * magnitudes at most; 30 times that). */
+#define BVH_SHAFT_PLANE_ERR 1e-14
+/* Least n.(q - p) / |q - p| over the shaft, relative, for the plane's
+ * crossing to be bounded by it (below: the plane is kept). */
+#define BVH_SHAFT_PLANE_SLOPE 1e-9
+
+/* Can a feeler of shaft s (from p, unit direction towards a point q of
+ * the box) cross plane pl (untransformed) with t > tmin?  plane_intersect
+ * gives t = (dist - n.p) / n.d.  When the whole box lies on one side of p
+ * along n, n.d has that side's sign for every feeler, of size at least
+ * hmin / Dmax (hmin the least |n.(c - p)| over the box's corners c, Dmax
+ * the largest |c - p|); t is then at most |dist - n.p| Dmax / hmin, or
+ * negative when dist - n.p has the other sign.  A point lit on the plane
+ * itself has dist - n.p at rounding level, far below tmin. */
+static bool shaft_plane(const BvhShaft *s, const Plane *pl)
+{
+    const double n[3] = {pl->normal.x, pl->normal.y, pl->normal.z};
+    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)
+        return false; /* never crossed */
+    double g = pl->dist - (n[0] * s->p[0] + n[1] * s->p[1] + n[2] * s->p[2]);
+    double gerr = BVH_SHAFT_PLANE_ERR * (fabs(pl->dist) + fabs(n[0] * s->p[0]) +
+                                         fabs(n[1] * s->p[1]) + fabs(n[2] * s->p[2]));
+    double hmin = INFINITY, hmax = -INFINITY, dmax = 0.0;
+    for (int c = 0; c < 8; c++) {
+        const double v[3] = {(c & 1 ? s->hi[0] : s->lo[0]) - s->p[0],
+                             (c & 2 ? s->hi[1] : s->lo[1]) - s->p[1],
+                             (c & 4 ? s->hi[2] : s->lo[2]) - s->p[2]};
+        double h = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
+        double d = fabs(v[0]) + fabs(v[1]) + fabs(v[2]); /* >= |v| */
+        hmin = h < hmin ? h : hmin;
+        hmax = h > hmax ? h : hmax;
+        dmax = d > dmax ? d : dmax;
+    }
+    double slope = BVH_SHAFT_PLANE_SLOPE * dmax;
+    if (hmin > slope) { /* n.d > 0 for every feeler */
+        double gh = g + gerr;
+        return gh > 0.0 && !(gh * dmax / hmin * (1.0 + BVH_SHAFT_PAD) < s->tmin);
+    }
+    if (hmax < -slope) { /* n.d < 0 */
+        double gl = g - gerr;
+        return gl < 0.0 && !(-gl * dmax / -hmax * (1.0 + BVH_SHAFT_PAD) < s->tmin);
+    }
+    return true;
+}
+
+/* Can object o of list or tree entry box [lo, hi] meet shaft s? */
+static bool shaft_object(const BvhShaft *s, const Object *o, const double lo[3], const double hi[3])
+{
+    if (o->cls == &plane_class && !o->trans)
+        return shaft_plane(s, (const Plane *)o);
+    return shaft_box(s, lo, hi);
+}
+
+/* Can object o's crossings change a feeler's light other than by stopping
+ * it (so the order among several such objects matters)? */
+static bool shaft_filters(const Object *o)
+{
+    return !(o->flags & OBJ_OPAQUE) || o->cls->csg;
+}
+
+bool bvh_shaft_list(const Bvh *b, const BvhShaft *s, unsigned skip_flags, BvhShaftList *out)
+{
+    Bvh *sub = &out->sub;
+    *sub = (Bvh){.objs = out->objs,
+                 .boxes = out->boxes,
+                 .unbounded = out->unb,
+                 .unb_order = out->unb_order,
+                 .flat = true};
+    int n = 0;
+    if (b->flat) {
+        /* The list's order is the scene's, whatever the ray. */
+        for (int i = 0; i < b->n_prims; i++) {
+            const BBox *w = &b->boxes[i];
+            const double lo[3] = {w->lo.x, w->lo.y, w->lo.z}, hi[3] = {w->hi.x, w->hi.y, w->hi.z};
+            if ((b->objs[i]->flags & skip_flags) || !shaft_object(s, b->objs[i], lo, hi))
+                continue;
+            if (n == BVH_SHAFT_MAX)
+                return false;
+            out->objs[n] = b->objs[i];
+            out->boxes[n++] = *w;
+        }
+        sub->n_prims = n;
+        return true;
+    }
+    int nf = 0; /* objects of the list that filter light */
+    for (int i = 0; i < b->n_unbounded; i++) {
+        const Object *o = b->unbounded[i];
+        const double inf[3] = {INFINITY, INFINITY, INFINITY};
+        if ((o->flags & skip_flags) || !shaft_object(s, o, inf, inf))
+            continue;
+        if (sub->n_unbounded == BVH_SHAFT_MAX)
+            return false;
+        nf += shaft_filters(o);
+        out->unb[sub->n_unbounded] = o;
+        out->unb_order[sub->n_unbounded++] = b->unb_order[i];
+    }
+    /* The sign of every feeler's direction along each axis: 1 positive
+     * (a zero component counts as +0, as q - p gives it), -1 negative, 0
+     * either. */
+    int sign[3];
+    for (int a = 0; a < 3; a++)
+        sign[a] = s->lo[a] >= s->p[a] ? 1 : s->hi[a] < s->p[a] ? -1 : 0;
+    bool mixed = false;
+    if (b->n_nodes > 0) {
+        uint32_t stack[BVH_STACK];
+        int sp = 0;
+        stack[sp++] = 0;
+        while (sp > 0) {
+            const BvhNode *nd = &b->nodes[stack[--sp]];
+            const double lo[3] = {nd->b[0][0], nd->b[0][1], nd->b[0][2]};
+            const double hi[3] = {nd->b[1][0], nd->b[1][1], nd->b[1][2]};
+            if (!shaft_box(s, lo, hi))
+                continue;
+            if (nd->count) {
+                BBox w = {v3(lo[0], lo[1], lo[2]), v3(hi[0], hi[1], hi[2])};
+                for (uint32_t i = nd->first; i < nd->first + nd->count; i++) {
+                    Object *o = b->objs[b->order[i]];
+                    if (o->flags & skip_flags)
+                        continue;
+                    if (n == BVH_SHAFT_MAX)
+                        return false;
+                    nf += shaft_filters(o);
+                    out->objs[n] = o;
+                    out->boxes[n++] = w;
+                }
+            } else {
+                /* bvh_segment's order: the near child first. */
+                int near = sign[nd->axis] < 0;
+                mixed |= sign[nd->axis] == 0;
+                stack[sp++] = nd->first + (uint32_t)(1 - near);
+                stack[sp++] = nd->first + (uint32_t)near;
+            }
+        }
+    }
+    if (mixed && nf > 1)
+        return false;
+    sub->n_prims = n;
+    return true;
 }
 
 size_t bvh_bytes(const Bvh *b)

@@ -129,6 +129,52 @@ typedef bool (*BvhVisit)(void *ctx, const Object *o);
 bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
                  BvhVisit visit, void *ctx, BvhCounts *counts);
 
+/* A shaft (Haines and Wallace, "Shaft culling for efficient ray-traced
+ * radiosity", Eurographics Workshop on Rendering 1991): the convex hull of
+ * point p and the box [lo, hi], which holds every segment from p to a
+ * point of the box (the shadow feelers from one point to an area light).
+ * lo and hi are padded already (see bvh_shaft_init). */
+typedef struct BvhShaft {
+    double p[3], lo[3], hi[3];
+    double hlo[3], hhi[3]; /* the hull's own box */
+    double scale;          /* largest |coordinate| of p and the box */
+    double tmin;           /* feelers start there (render_ray_tmin) */
+} BvhShaft;
+
+/* The shaft from p to the box [lo, hi] (unpadded: the box of every point
+ * a feeler may end at), for feelers whose crossings count from tmin on
+ * (unit directions). */
+void bvh_shaft_init(BvhShaft *s, Vec3 p, Vec3 lo, Vec3 hi, double tmin);
+
+/* Most objects (bounded and unbounded each) a shaft list holds; beyond
+ * that bvh_shaft_list gives up (the shaft then culls too little to pay). */
+#define BVH_SHAFT_MAX 32
+
+/* The objects of a tree that may meet a shaft, as a flat Bvh (`sub`, which
+ * points into the struct: do not copy it). */
+typedef struct BvhShaftList {
+    Bvh sub;
+    Object *objs[BVH_SHAFT_MAX];
+    BBox boxes[BVH_SHAFT_MAX];
+    const Object *unb[BVH_SHAFT_MAX];
+    uint32_t unb_order[BVH_SHAFT_MAX];
+} BvhShaftList;
+
+/* Fill out->sub with the objects of b (none of skip_flags) whose boxes
+ * may meet shaft s, and every unbounded one but the untransformed planes
+ * no feeler of the shaft can cross after tmin, such that bvh_segment on
+ * out->sub, for any segment inside the shaft, gives its visitor the same
+ * objects that have a crossing of the segment, in the same order, as
+ * bvh_segment on b (objects whose boxes the segment misses are never
+ * visited by either; those of the list may be visited where b's tree
+ * would not, and then have no crossing).  False (out unusable) when more
+ * than BVH_SHAFT_MAX objects qualify, or when the order could differ: b's
+ * tree splits along an axis on which feelers of the shaft run both ways,
+ * and more than one object of the list could let light through (not
+ * OBJ_OPAQUE, or CSG), so the order of the filtering could round
+ * differently. */
+bool bvh_shaft_list(const Bvh *b, const BvhShaft *s, unsigned skip_flags, BvhShaftList *out);
+
 /* Bytes held by the built structure (nodes and prim arrays). */
 size_t bvh_bytes(const Bvh *b);
 

@@ -44,6 +44,7 @@ typedef struct AreaLight {
     const Light *l;
     Vec3 p, axis1, axis2;
     uint64_t hp; /* area_point_hash(p), when the light jitters */
+    const Bvh *objs; /* the objects that may shadow p from the light */
     double tmin;
     Rgb lc;
 } AreaLight;
@@ -120,8 +121,19 @@ static Rgb area_light_sample(void *data, int u, int v)
     double dist = v3_len(d);
     if (!(dist > 0.0))
         return a->lc;
-    return render_shadow_filter(a->ctx, a->cnt, a->l, a->p, v3_scale(d, 1.0 / dist), dist,
+    return render_shadow_filter(a->ctx, a->cnt, a->objs, a->l, a->p, v3_scale(d, 1.0 / dist), dist,
                                 a->tmin, a->lc);
+}
+
+/* The light arriving from a sample when nothing can stand in the way of
+ * any feeler (a RenderAreaSampler): the feeler would find no crossing. */
+static Rgb area_light_clear(void *data, int u, int v)
+{
+    (void)u;
+    (void)v;
+    AreaLight *a = data;
+    a->cnt->shadow_rays++;
+    return a->lc;
 }
 
 /* Grid sample (u, v), each taken at most once when there is a cache. */
@@ -144,14 +156,25 @@ static double area_diff(Rgb a, Rgb b)
 }
 
 /* Value of block [u1, u2] x [v1, v2] at subdivision level `level`. */
+/* A block split because its level is below `adaptive` does not look at
+ * its corners: each of them is a corner of one of its sub-blocks, and is
+ * taken there (samples do not depend on the order they are taken in, so
+ * the grid's value is the same; without `adaptive` only the smallest
+ * blocks take samples, instead of every level taking its four corners
+ * again from the cache). */
 static Rgb area_block(AreaGrid *a, int u1, int v1, int u2, int v2, int level)
 {
-    Rgb c00 = area_sample(a, u1, v1), c10 = area_sample(a, u2, v1);
-    Rgb c01 = area_sample(a, u1, v2), c11 = area_sample(a, u2, v2);
-    if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+    bool splits = u2 - u1 > 1 || v2 - v1 > 1;
+    Rgb c00, c10, c01, c11;
+    if (!(splits && level < a->adaptive)) {
+        c00 = area_sample(a, u1, v1);
+        c10 = area_sample(a, u2, v1);
+        c01 = area_sample(a, u1, v2);
+        c11 = area_sample(a, u2, v2);
+    }
+    if (splits &&
         (level < a->adaptive || area_diff(c00, c10) > AREA_ADAPT_THRESHOLD ||
-         area_diff(c10, c11) > AREA_ADAPT_THRESHOLD ||
-         area_diff(c11, c01) > AREA_ADAPT_THRESHOLD ||
+         area_diff(c10, c11) > AREA_ADAPT_THRESHOLD || area_diff(c11, c01) > AREA_ADAPT_THRESHOLD ||
          area_diff(c01, c00) > AREA_ADAPT_THRESHOLD)) {
         /* Halves [u1, floor(mid)] and [ceil(mid), u2]: they share the
          * middle sample only when the span is even. */
@@ -187,12 +210,62 @@ Rgb render_area_combine(int n1, int n2, int adaptive, RenderAreaSampler sample, 
     return r;
 }
 
+/* Half the extent of the sample grid along one axis of n samples, in
+ * units of the axis: 1/2, and half a step more for jitter (render_area_
+ * sample_pos does not use the axis of a 1-sample side). */
+static double area_half_span(int n, bool jitter)
+{
+    if (n <= 1)
+        return 0.0;
+    return 0.5 + (jitter ? 0.5 / (n - 1) : 0.0);
+}
+
+/* Every feeler from p to light l ends in the box returned: the light's
+ * parallelogram (widened by the jitter). */
+static BBox area_sample_box(const Light *l)
+{
+    double h1 = area_half_span(l->area_n1, l->area_jitter);
+    double h2 = area_half_span(l->area_n2, l->area_jitter);
+    Vec3 a1 = l->area_axis1, a2 = l->area_axis2;
+    Vec3 e = v3(h1 * fabs(a1.x) + h2 * fabs(a2.x), h1 * fabs(a1.y) + h2 * fabs(a2.y),
+                h1 * fabs(a1.z) + h2 * fabs(a2.z));
+    BBox b = {v3_sub(l->pos, e), v3_add(l->pos, e)};
+    return b;
+}
+
+/* The feelers of one point to one light all lie in the shaft from the
+ * point to the light's sample box: only the objects that may meet it are
+ * tried (bvh_shaft_list, which keeps bvh_segment's order, so the light
+ * arriving is the same to the bit), else the whole scene. */
 Rgb render_area_shadow(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
                        double tmin, Rgb lc)
 {
-    AreaLight a = {.ctx = ctx, .cnt = cnt, .l = l, .p = p, .axis1 = l->area_axis1,
-                   .axis2 = l->area_axis2, .tmin = tmin, .lc = lc};
+    AreaLight a = {.ctx = ctx,
+                   .cnt = cnt,
+                   .l = l,
+                   .p = p,
+                   .axis1 = l->area_axis1,
+                   .axis2 = l->area_axis2,
+                   .tmin = tmin,
+                   .lc = lc,
+                   .objs = &ctx->bvh};
     if (l->area_jitter)
         a.hp = area_point_hash(p);
-    return render_area_combine(l->area_n1, l->area_n2, l->area_adaptive, area_light_sample, &a);
+    BvhShaft sh;
+    BBox lb = area_sample_box(l);
+    bvh_shaft_init(&sh, p, lb.lo, lb.hi, tmin);
+    BvhShaftList list;
+    RenderAreaSampler sampler = area_light_sample;
+    if (bvh_shaft_list(&ctx->bvh, &sh, OBJ_NO_SHADOW, &list)) {
+        a.objs = &list.sub;
+        if (list.sub.n_prims == 0 && list.sub.n_unbounded == 0) {
+            /* Each feeler would leave the light as it is and empty the
+             * light's shadow cache slot (render_shadow_filter). */
+            ptrdiff_t li = l - ctx->scene->lights;
+            if (li >= 0 && li < RENDER_SHADOW_CACHE)
+                cnt->shadow_last[li] = NULL;
+            sampler = area_light_clear;
+        }
+    }
+    return render_area_combine(l->area_n1, l->area_n2, l->area_adaptive, sampler, &a);
 }

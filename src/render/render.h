@@ -156,9 +156,11 @@ Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light
 void render_mark_opaque(Object *o);
 
 /* Light lc after the shadow feeler from p along unit dir over distance
- * dist (INFINITY: unbounded) through the objects in the way. */
-Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
-                         Vec3 dir, double dist, double tmin, Rgb lc);
+ * dist (INFINITY: unbounded) through the objects in the way: those of
+ * objs (NULL: the whole scene, ctx->bvh; else a part that holds every
+ * object the feeler can cross, as bvh_shaft_list makes). */
+Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Bvh *objs, const Light *l,
+                         Vec3 p, Vec3 dir, double dist, double tmin, Rgb lc);
 
 /* Area light l's share of lc reaching p: POV-Ray's adaptive average of
  * the shadow feelers to its sample grid (area.c). */

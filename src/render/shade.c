@@ -261,8 +261,8 @@ static bool feeler_visit(void *vf, const Object *o)
  * surface crossed, as POV-Ray 3.7 does (measured: a plane of rgbft
  * <.7,.5,.3,.2,.3> passes .44 .40 .36 of the light).  An opaque crossing
  * ends the search (the BVH's any-hit traversal stops there). */
-Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
-                         Vec3 dir, double dist, double tmin, Rgb lc)
+Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Bvh *objs, const Light *l,
+                         Vec3 p, Vec3 dir, double dist, double tmin, Rgb lc)
 {
     cnt->shadow_rays++;
     Ray r = {p, dir};
@@ -295,7 +295,8 @@ Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Light 
      * most likely lit too, and a probe of the old blocker would be wasted
      * (showcase: 237,411 probes for 11,342 cache hits, 9 % of the render,
      * with the slot kept). */
-    if (!bvh_segment(&ctx->bvh, &r, f.tmin, f.tmax, OBJ_NO_SHADOW, feeler_visit, &f, &cnt->bvh) &&
+    if (!bvh_segment(objs ? objs : &ctx->bvh, &r, f.tmin, f.tmax, OBJ_NO_SHADOW, feeler_visit, &f,
+                     &cnt->bvh) &&
         f.blocker)
         *f.blocker = NULL;
     hitlist_free(&f.hl);
@@ -328,7 +329,7 @@ Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light
         return lc;
     if (l->area_n1 > 0 && (l->area_n1 > 1 || l->area_n2 > 1))
         return render_area_shadow(ctx, cnt, l, p, tmin, lc);
-    return render_shadow_filter(ctx, cnt, l, p, ldir, ldist, tmin, lc);
+    return render_shadow_filter(ctx, cnt, NULL, l, p, ldir, ldist, tmin, lc);
 }
 
 /* Empirical Fresnel-like curve F(x) = A/(x - B)^2 - C of the normalised

@@ -380,8 +380,130 @@ static void coincident_faces(void)
             }
 }
 
+/* Visitor recording the objects that really cross the segment, in the
+ * order they are visited. */
+typedef struct Seq {
+    const Ray *r;
+    double tmin, tmax;
+    const Object *o[64];
+    int n;
+} Seq;
+
+static bool seq_visit(void *vs, const Object *o)
+{
+    Seq *s = vs;
+    Hit buf[8];
+    HitList hl;
+    hitlist_init(&hl, buf, 8);
+    int k = object_intersect(o, s->r, s->tmin, s->tmax, &hl);
+    hitlist_free(&hl);
+    if (k > 0 && s->n < 64)
+        s->o[s->n++] = o;
+    return false;
+}
+
+/* Do a and b hold the same objects, and the filtering ones (not
+ * OBJ_OPAQUE) in the same order? */
+static bool seq_same(const Seq *a, const Seq *b)
+{
+    if (a->n != b->n)
+        return false;
+    for (int i = 0; i < a->n; i++) {
+        bool in = false;
+        for (int j = 0; j < b->n; j++)
+            in |= a->o[i] == b->o[j];
+        if (!in)
+            return false;
+    }
+    int i = 0, j = 0;
+    for (;;) {
+        while (i < a->n && (a->o[i]->flags & OBJ_OPAQUE))
+            i++;
+        while (j < b->n && (b->o[j]->flags & OBJ_OPAQUE))
+            j++;
+        if (i == a->n || j == b->n)
+            return i == a->n && j == b->n;
+        if (a->o[i++] != b->o[j++])
+            return false;
+    }
+}
+
+/* Shaft lists (bvh_shaft_list): for random points and light boxes over
+ * random scenes (lists and trees, planes among them, some objects
+ * opaque), every feeler from the point to a point of the box (corners
+ * included) crosses the same objects through the shaft's list as through
+ * the whole scene, the filtering ones in the same order; points on a plane
+ * (the plane then culled by its own test) included. */
+static void shaft_scenes(void)
+{
+    int bad = 0, lists = 0, gave_up = 0, culled = 0, feelers = 0;
+    for (int sc = 0; sc < 40; sc++) {
+        rng_state = 1000 + (unsigned long long)sc;
+        Arena a;
+        arena_init(&a);
+        int n = sc % 2 ? 4 : 30, m = 0;
+        Object *objs[40];
+        for (int i = 0; i < n; i++) {
+            Object *o = rnd_object(&a, 6.0, 5);
+            if (rnd() < 0.6)
+                o->flags |= OBJ_OPAQUE;
+            objs[m++] = o;
+        }
+        objs[m++] = plane_new(&a, v3(0, 1, 0), rndr(-8, -6));
+        objs[m++] = plane_new(&a, v3_norm(rnd_vec(-1, 1)), rndr(-12, 12));
+        for (int i = 0; i < m; i++)
+            object_prepare(objs[i]);
+        Bvh b;
+        check(bvh_build(&b, objs, m, 1, BVH_AUTO), "shaft scene builds");
+        const Plane *floor = (const Plane *)objs[n];
+        for (int k = 0; k < 300; k++) {
+            Vec3 p = rnd_vec(-9, 9);
+            if (k % 3 == 0) /* on the floor, as a hit point is */
+                p.y = floor->dist + p.x * 1e-17;
+            Vec3 c = v3_add(rnd_vec(-8, 8), v3(0, 10, 0));
+            Vec3 e = rnd_vec(0, k % 4 ? 3.0 : 0.0);
+            Vec3 lo = v3_sub(c, e), hi = v3_add(c, e);
+            double tmin = 1e-11 * 20;
+            BvhShaft sh;
+            bvh_shaft_init(&sh, p, lo, hi, tmin);
+            BvhShaftList sl;
+            if (!bvh_shaft_list(&b, &sh, 0, &sl)) {
+                gave_up++;
+                continue;
+            }
+            lists++;
+            culled += m - sl.sub.n_prims - sl.sub.n_unbounded;
+            for (int f = 0; f < 24; f++) {
+                Vec3 q = f < 8 ? v3(f & 1 ? hi.x : lo.x, f & 2 ? hi.y : lo.y, f & 4 ? hi.z : lo.z)
+                               : v3(rndr(lo.x, hi.x), rndr(lo.y, hi.y), rndr(lo.z, hi.z));
+                Vec3 d = v3_sub(q, p);
+                double dist = v3_len(d);
+                if (!(dist > 0.0))
+                    continue;
+                Ray r = {p, v3_scale(d, 1.0 / dist)};
+                Seq s1 = {&r, tmin, dist, {0}, 0}, s2 = {&r, tmin, dist, {0}, 0};
+                BvhCounts cnt = {0};
+                bvh_segment(&b, &r, tmin, dist, 0, seq_visit, &s1, &cnt);
+                bvh_segment(&sl.sub, &r, tmin, dist, 0, seq_visit, &s2, &cnt);
+                bad += !seq_same(&s1, &s2);
+                feelers++;
+            }
+        }
+        bvh_free(&b);
+        arena_free(&a);
+    }
+    char msg[160];
+    snprintf(msg, sizeof msg, "shaft lists: feelers cross the same objects (%d of %d differ)", bad,
+             feelers);
+    check(bad == 0, msg);
+    check(lists > 1000 && culled > lists, "shaft lists: most shafts listed, objects culled");
+    printf("shaft lists: %d lists (%d given up), %d objects culled, %d feelers\n", lists, gave_up,
+           culled, feelers);
+}
+
 int main(void)
 {
+    shaft_scenes();
     coincident_faces();
     small_scenes();
     degenerate_scenes();
