@@ -301,6 +301,42 @@ void bvh_shaft_init(BvhShaft *s, Vec3 p, Vec3 lo, Vec3 hi, double tmin)
         s->hlo[a] = pp[a] < s->lo[a] ? pp[a] : s->lo[a];
         s->hhi[a] = pp[a] > s->hi[a] ? pp[a] : s->hi[a];
     }
+    /* The separating lines worth trying: through p and a corner of the
+     * box's projection, with the whole projection on one side. */
+    s->n_lines = 0;
+    for (int k = 0; k < 3; k++) {
+        int i = (k + 1) % 3, j = (k + 2) % 3;
+        const double lx[2] = {s->lo[i] - s->p[i], s->hi[i] - s->p[i]};
+        const double ly[2] = {s->lo[j] - s->p[j], s->hi[j] - s->p[j]};
+        for (int c = 0; c < 4; c++) {
+            /* The line along (cx, cy); side(x, y) = cx y - cy x. */
+            double cx = lx[c & 1], cy = ly[c >> 1];
+            double smin = INFINITY, smax = -INFINITY;
+            for (int q = 0; q < 4; q++) {
+                double sl = cx * ly[q >> 1] - cy * lx[q & 1];
+                smin = sl < smin ? sl : smin;
+                smax = sl > smax ? sl : smax;
+            }
+            if ((cx == 0.0 && cy == 0.0) || (smin < 0.0 && smax > 0.0))
+                continue;
+            s->line[s->n_lines].i = i;
+            s->line[s->n_lines].j = j;
+            s->line[s->n_lines].cx = cx;
+            s->line[s->n_lines].cy = cy;
+            s->line[s->n_lines].neg = smax <= 0.0;
+            s->line[s->n_lines].pos = smin >= 0.0;
+            s->n_lines++;
+        }
+    }
+    s->dmax = 0.0;
+    for (int c = 0; c < 8; c++) {
+        double d = 0.0;
+        for (int a = 0; a < 3; a++) {
+            s->corner[c][a] = (c >> a & 1 ? s->hi[a] : s->lo[a]) - s->p[a];
+            d += fabs(s->corner[c][a]);
+        }
+        s->dmax = d > s->dmax ? d : s->dmax;
+    }
 }
 
 /* May box [lo, hi] (world, finite or not) meet shaft s?  False only when
@@ -310,7 +346,10 @@ void bvh_shaft_init(BvhShaft *s, Vec3 p, Vec3 lo, Vec3 hi, double tmin)
  * the separating axis theorem is perpendicular to a coordinate axis, and
  * the test is exact (before padding) when done on the three projections
  * along the axes: in each, the hull's box, and the lines from p through
- * each corner of the light box that have the whole light box on one side. */
+ * each corner of the light box that have the whole light box on one side
+ * (s->line).  Against a line, the box's least and largest side values are
+ * at the corners the signs of the line's direction pick (rounding is
+ * monotonic, so the computed values keep that order). */
 static bool shaft_box(const BvhShaft *s, const double lo[3], const double hi[3])
 {
     double m = s->scale;
@@ -322,32 +361,19 @@ static bool shaft_box(const BvhShaft *s, const double lo[3], const double hi[3])
     }
     double pad = BVH_SHAFT_PAD * m, blo[3], bhi[3];
     for (int a = 0; a < 3; a++) {
-        blo[a] = lo[a] - pad;
-        bhi[a] = hi[a] + pad;
-        if (bhi[a] < s->hlo[a] || blo[a] > s->hhi[a])
+        blo[a] = lo[a] - pad - s->p[a];
+        bhi[a] = hi[a] + pad - s->p[a];
+        if (bhi[a] < s->hlo[a] - s->p[a] || blo[a] > s->hhi[a] - s->p[a])
             return false;
     }
-    for (int k = 0; k < 3; k++) {
-        int i = (k + 1) % 3, j = (k + 2) % 3;
-        const double lx[2] = {s->lo[i] - s->p[i], s->hi[i] - s->p[i]};
-        const double ly[2] = {s->lo[j] - s->p[j], s->hi[j] - s->p[j]};
-        const double bx[2] = {blo[i] - s->p[i], bhi[i] - s->p[i]};
-        const double by[2] = {blo[j] - s->p[j], bhi[j] - s->p[j]};
-        for (int c = 0; c < 4; c++) {
-            /* The line through p along (cx, cy); side(x, y) = cx y - cy x. */
-            double cx = lx[c & 1], cy = ly[c >> 1];
-            double smin = INFINITY, smax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
-            for (int q = 0; q < 4; q++) {
-                double sl = cx * ly[q >> 1] - cy * lx[q & 1];
-                double sb = cx * by[q >> 1] - cy * bx[q & 1];
-                smin = sl < smin ? sl : smin;
-                smax = sl > smax ? sl : smax;
-                bmin = sb < bmin ? sb : bmin;
-                bmax = sb > bmax ? sb : bmax;
-            }
-            if ((smax <= 0.0 && bmin > 0.0) || (smin >= 0.0 && bmax < 0.0))
-                return false;
-        }
+    for (int k = 0; k < s->n_lines; k++) {
+        int i = s->line[k].i, j = s->line[k].j;
+        double cx = s->line[k].cx, cy = s->line[k].cy;
+        /* side(x, y) = cx y - cy x over the box (relative to p). */
+        double bmin = cx * (cx > 0.0 ? blo[j] : bhi[j]) - cy * (cy > 0.0 ? bhi[i] : blo[i]);
+        double bmax = cx * (cx > 0.0 ? bhi[j] : blo[j]) - cy * (cy > 0.0 ? blo[i] : bhi[i]);
+        if ((s->line[k].neg && bmin > 0.0) || (s->line[k].pos && bmax < 0.0))
+            return false;
     }
     return true;
 }
@@ -376,18 +402,14 @@ static bool shaft_plane(const BvhShaft *s, const Plane *pl)
     double g = pl->dist - (n[0] * s->p[0] + n[1] * s->p[1] + n[2] * s->p[2]);
     double gerr = BVH_SHAFT_PLANE_ERR * (fabs(pl->dist) + fabs(n[0] * s->p[0]) +
                                          fabs(n[1] * s->p[1]) + fabs(n[2] * s->p[2]));
-    double hmin = INFINITY, hmax = -INFINITY, dmax = 0.0;
+    double hmin = INFINITY, hmax = -INFINITY;
     for (int c = 0; c < 8; c++) {
-        const double v[3] = {(c & 1 ? s->hi[0] : s->lo[0]) - s->p[0],
-                             (c & 2 ? s->hi[1] : s->lo[1]) - s->p[1],
-                             (c & 4 ? s->hi[2] : s->lo[2]) - s->p[2]};
+        const double *v = s->corner[c];
         double h = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
-        double d = fabs(v[0]) + fabs(v[1]) + fabs(v[2]); /* >= |v| */
         hmin = h < hmin ? h : hmin;
         hmax = h > hmax ? h : hmax;
-        dmax = d > dmax ? d : dmax;
     }
-    double slope = BVH_SHAFT_PLANE_SLOPE * dmax;
+    double dmax = s->dmax, slope = BVH_SHAFT_PLANE_SLOPE * dmax;
     if (hmin > slope) { /* n.d > 0 for every feeler */
         double gh = g + gerr;
         return gh > 0.0 && !(gh * dmax / hmin * (1.0 + BVH_SHAFT_PAD) < s->tmin);

@@ -139,6 +139,16 @@ typedef struct BvhShaft {
     double hlo[3], hhi[3]; /* the hull's own box */
     double scale;          /* largest |coordinate| of p and the box */
     double tmin;           /* feelers start there (render_ray_tmin) */
+    /* Lines in the projections along the axes, through p and a corner of
+     * the box, with the whole box on one side (bvh.c: shaft_box). */
+    struct {
+        int i, j;      /* the projection's axes */
+        double cx, cy; /* the corner - p */
+        bool neg, pos; /* the box lies on the side <= 0, >= 0 */
+    } line[12];
+    int n_lines;
+    double corner[8][3]; /* the box's corners - p */
+    double dmax;         /* largest |corner - p|_1 */
 } BvhShaft;
 
 /* The shaft from p to the box [lo, hi] (unpadded: the box of every point

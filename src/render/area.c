@@ -131,23 +131,29 @@ static Rgb area_light_clear(void *data, int u, int v)
 {
     (void)u;
     (void)v;
-    AreaLight *a = data;
-    a->cnt->shadow_rays++;
+    const AreaLight *a = data;
     return a->lc;
 }
 
-/* Grid sample (u, v), each taken at most once when there is a cache. */
-static Rgb area_sample(AreaGrid *a, int u, int v)
+/* Take grid sample (u, v) (index k) and keep it in the cache, if any. */
+static Rgb area_sample_take(AreaGrid *a, int u, int v, size_t k)
 {
-    size_t k = (size_t)v * (size_t)a->n1 + (size_t)u;
-    if (a->cache && a->have[k])
-        return a->cache[k];
     Rgb c = a->sample(a->data, u, v);
     if (a->cache) {
         a->cache[k] = c;
         a->have[k] = 1;
     }
     return c;
+}
+
+/* Grid sample (u, v), each taken at most once when there is a cache (the
+ * check inline: most calls find the sample there). */
+static inline Rgb area_sample(AreaGrid *a, int u, int v)
+{
+    size_t k = (size_t)v * (size_t)a->n1 + (size_t)u;
+    if (a->cache && a->have[k])
+        return a->cache[k];
+    return area_sample_take(a, u, v, k);
 }
 
 static double area_diff(Rgb a, Rgb b)
@@ -260,11 +266,20 @@ Rgb render_area_shadow(const RenderCtx *ctx, RenderCounters *cnt, const Light *l
         a.objs = &list.sub;
         if (list.sub.n_prims == 0 && list.sub.n_unbounded == 0) {
             /* Each feeler would leave the light as it is and empty the
-             * light's shadow cache slot (render_shadow_filter). */
+             * light's shadow cache slot (render_shadow_filter); the grid
+             * of equal samples is combined once per colour. */
             ptrdiff_t li = l - ctx->scene->lights;
-            if (li >= 0 && li < RENDER_SHADOW_CACHE)
-                cnt->shadow_last[li] = NULL;
-            sampler = area_light_clear;
+            if (li < 0 || li >= RENDER_SHADOW_CACHE)
+                return render_area_combine(l->area_n1, l->area_n2, l->area_adaptive,
+                                           area_light_clear, &a);
+            cnt->shadow_last[li] = NULL;
+            if (!cnt->area_clear_have[li] || memcmp(&cnt->area_clear_in[li], &lc, sizeof lc)) {
+                cnt->area_clear_in[li] = lc;
+                cnt->area_clear_out[li] = render_area_combine(
+                    l->area_n1, l->area_n2, l->area_adaptive, area_light_clear, &a);
+                cnt->area_clear_have[li] = true;
+            }
+            return cnt->area_clear_out[li];
         }
     }
     return render_area_combine(l->area_n1, l->area_n2, l->area_adaptive, sampler, &a);

@@ -36,6 +36,11 @@ typedef struct RenderCounters {
     unsigned long long rays, shadow_rays, samples, shadow_cache_hits;
     BvhCounts bvh; /* intersection tests, by kind, and box tests */
     const Object *shadow_last[RENDER_SHADOW_CACHE];
+    /* area.c: per light (the first RENDER_SHADOW_CACHE), the colour it
+     * last brought unshadowed to a whole point and its grid's value for it
+     * (the grid's combination of equal samples depends on the light only). */
+    Rgb area_clear_in[RENDER_SHADOW_CACHE], area_clear_out[RENDER_SHADOW_CACHE];
+    bool area_clear_have[RENDER_SHADOW_CACHE];
     /* Radiosity (NULL without): the values this thread's current job took,
      * and the bounce the ray being shaded belongs to (0: camera path). */
     RadLocal *rad;
