@@ -301,30 +301,33 @@ void bvh_shaft_init(BvhShaft *s, Vec3 p, Vec3 lo, Vec3 hi, double tmin)
         s->hlo[a] = pp[a] < s->lo[a] ? pp[a] : s->lo[a];
         s->hhi[a] = pp[a] > s->hi[a] ? pp[a] : s->hi[a];
     }
-    /* The separating lines worth trying: through p and a corner of the
-     * box's projection, with the whole projection on one side. */
+    /* The separating lines worth trying: through p and a corner c of the
+     * box's projection, with the whole projection on one side.  The
+     * projection lies in c + {a e1 + b e2 : a, b >= 0}, e1 and e2 its
+     * edges from c (sx, 0) and (0, sy), so it is on one side exactly when
+     * both edges are: side(x, y) = cx y - cy x is linear. */
     s->n_lines = 0;
     for (int k = 0; k < 3; k++) {
         int i = (k + 1) % 3, j = (k + 2) % 3;
         const double lx[2] = {s->lo[i] - s->p[i], s->hi[i] - s->p[i]};
         const double ly[2] = {s->lo[j] - s->p[j], s->hi[j] - s->p[j]};
         for (int c = 0; c < 4; c++) {
-            /* The line along (cx, cy); side(x, y) = cx y - cy x. */
             double cx = lx[c & 1], cy = ly[c >> 1];
-            double smin = INFINITY, smax = -INFINITY;
-            for (int q = 0; q < 4; q++) {
-                double sl = cx * ly[q >> 1] - cy * lx[q & 1];
-                smin = sl < smin ? sl : smin;
-                smax = sl > smax ? sl : smax;
-            }
-            if ((cx == 0.0 && cy == 0.0) || (smin < 0.0 && smax > 0.0))
+            if (cx == 0.0 && cy == 0.0)
+                continue;
+            /* side(e1) = -cy sx, side(e2) = cx sy, sx = +-1 (lo: +1). */
+            bool xlo = !(c & 1), ylo = !(c >> 1);
+            bool e1_le = xlo ? cy >= 0.0 : cy <= 0.0, e1_ge = xlo ? cy <= 0.0 : cy >= 0.0;
+            bool e2_le = ylo ? cx <= 0.0 : cx >= 0.0, e2_ge = ylo ? cx >= 0.0 : cx <= 0.0;
+            bool neg = e1_le && e2_le, pos = e1_ge && e2_ge;
+            if (!neg && !pos)
                 continue;
             s->line[s->n_lines].i = i;
             s->line[s->n_lines].j = j;
             s->line[s->n_lines].cx = cx;
             s->line[s->n_lines].cy = cy;
-            s->line[s->n_lines].neg = smax <= 0.0;
-            s->line[s->n_lines].pos = smin >= 0.0;
+            s->line[s->n_lines].neg = neg;
+            s->line[s->n_lines].pos = pos;
             s->n_lines++;
         }
     }
