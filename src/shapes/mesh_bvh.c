@@ -147,6 +147,48 @@ bool mesh_bvh_build(Arena *a, Mesh *m)
     return true;
 }
 
+/* A mesh this small (triangles, vertices) is intersected without its
+ * boxes below the root, each vertex sheared once per ray: coincident_faces' 12-triangle
+ * cubes had 11.3 of their 12 triangles tested per ray through the boxes. */
+#define MESH_SMALL_TRIS 16
+#define MESH_SMALL_VERTS 48
+
+/* mesh_bvh_intersect on a small mesh: every triangle in the order the
+ * box traversal visits them (so the hits come in the same order; a
+ * triangle the traversal skips has its box missed by the segment, so no
+ * hit). */
+static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double tmax,
+                           HitList *out)
+{
+    double X[MESH_SMALL_VERTS], Y[MESH_SMALL_VERTS], Z[MESH_SMALL_VERTS];
+    for (int v = 0; v < m->nv; v++)
+        triangle_ray_shear(tq, m->v[v], &X[v], &Y[v], &Z[v]);
+    uint32_t stack[MESH_STACK];
+    int sp = 0, n = 0;
+    stack[sp++] = 0;
+    while (sp) {
+        const MeshNode *nd = &m->bvh.nodes[stack[--sp]];
+        if (nd->count == 0) {
+            stack[sp++] = nd->first;
+            stack[sp++] = nd->first + 1;
+            continue;
+        }
+        for (uint32_t i = nd->first; i < nd->first + nd->count; i++) {
+            const int32_t *vi = m->tri[i].v;
+            const double x[3] = {X[vi[0]], X[vi[1]], X[vi[2]]};
+            const double y[3] = {Y[vi[0]], Y[vi[1]], Y[vi[2]]};
+            const double z[3] = {Z[vi[0]], Z[vi[1]], Z[vi[2]]};
+            double t, w[3];
+            if (!triangle_ray_hit_sheared(x, y, z, tmin, tmax, &t, w))
+                continue;
+            Hit h = {t, &m->base, (int)i, w[1], w[2]};
+            if (hitlist_push(out, h))
+                n++;
+        }
+    }
+    return n;
+}
+
 int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, HitList *out)
 {
     if (!m->bvh.n_nodes)
@@ -155,6 +197,10 @@ int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, Hi
     if (!triangle_ray_pre(r, &tq))
         return 0;
     RayBox rb = raybox_pre(r->o, r->d);
+    if (m->ntri <= MESH_SMALL_TRIS && m->nv <= MESH_SMALL_VERTS)
+        return raybox_hit_f(&rb, m->bvh.nodes[0].b6, tmin, tmax)
+                   ? small_intersect(m, &tq, tmin, tmax, out)
+                   : 0;
     uint32_t stack[MESH_STACK];
     int sp = 0, n = 0;
     stack[sp++] = 0;

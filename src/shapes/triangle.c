@@ -22,32 +22,6 @@
 
 #include "scene/arena.h"
 
-/* a*b - c*d with Kahan's algorithm (see the top of the file). */
-static double det2(double a, double b, double c, double d)
-{
-    double w = c * d;
-    double e = fma(-c, d, w); /* exact: w - c*d */
-    double f = fma(a, b, -w);
-    return f + e;
-}
-
-/* Relative error bound of a*b - c*d computed plainly: each product and
- * the difference round once (3 units of 2^-53 of |a b| + |c d| at most);
- * twice that, for margin. */
-#define TRI_DET_ERR 6.7e-16
-/* Absolute part of that bound: products that underflow round by up to
- * 2^-1075 each, far below this. */
-#define TRI_DET_TINY 1e-300
-
-/* The sign of a*b - c*d where the plain computation is far enough from
- * zero to be sure of it: 1 or -1; 0 when it is not sure. */
-static inline int sign_certain(double a, double b, double c, double d)
-{
-    double ab = a * b, cd = c * d;
-    double v = ab - cd, e = TRI_DET_ERR * (fabs(ab) + fabs(cd)) + TRI_DET_TINY;
-    return v > e ? 1 : v < -e ? -1 : 0;
-}
-
 bool triangle_ray_pre(const Ray *r, TriRay *q)
 {
     double d[3] = {r->d.x, r->d.y, r->d.z};
@@ -77,46 +51,10 @@ bool triangle_ray_pre(const Ray *r, TriRay *q)
 bool triangle_ray_hit(const Vec3 p[3], const TriRay *q, double tmin, double tmax, double *tout,
                       double b[3])
 {
-    int kx = q->kx, ky = q->ky, kz = q->kz;
     double X[3], Y[3], Z[3];
-    for (int i = 0; i < 3; i++) {
-        Vec3 d = v3_sub(p[i], q->o);
-        double qv[3] = {d.x, d.y, d.z};
-        X[i] = qv[kx] - q->sx * qv[kz];
-        Y[i] = qv[ky] - q->sy * qv[kz];
-        Z[i] = q->sz * qv[kz];
-    }
-    /* U weights p0 (edge p1 p2), V weights p1 (edge p2 p0), W weights p2.
-     * A hit needs all three of one sign (or zero).  Most triangles a ray
-     * is tested against are missed by far: the plain determinants, whose
-     * sign is certain beyond their error bound, settle those without the
-     * fma-based ones (det2's sign is the exact sign, so the decision is
-     * the same). */
-    int sg = sign_certain(X[2], Y[1], Y[2], X[1]);
-    int sv = sign_certain(X[0], Y[2], Y[0], X[2]);
-    if (sg * sv < 0)
-        return false;
-    sg += sv;
-    sv = sign_certain(X[1], Y[0], Y[1], X[0]);
-    if (sg * sv < 0)
-        return false;
-    double U = det2(X[2], Y[1], Y[2], X[1]);
-    double V = det2(X[0], Y[2], Y[0], X[2]);
-    double W = det2(X[1], Y[0], Y[1], X[0]);
-    if ((U < 0.0 || V < 0.0 || W < 0.0) && (U > 0.0 || V > 0.0 || W > 0.0))
-        return false;
-    double det = U + V + W;
-    if (det == 0.0)
-        return false;
-    double T = U * Z[0] + V * Z[1] + W * Z[2];
-    double t = T / det;
-    if (!(t > tmin && t < tmax))
-        return false;
-    *tout = t;
-    b[0] = U / det;
-    b[1] = V / det;
-    b[2] = W / det;
-    return true;
+    for (int i = 0; i < 3; i++)
+        triangle_ray_shear(q, p[i], &X[i], &Y[i], &Z[i]);
+    return triangle_ray_hit_sheared(X, Y, Z, tmin, tmax, tout, b);
 }
 
 bool triangle_ray(const Vec3 p[3], const Ray *r, double tmin, double tmax, double *tout,
