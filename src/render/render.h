@@ -157,7 +157,9 @@ Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light
  * render, after object_prepare): set where every pigment the object can
  * show has zero filter and transmit everywhere (solid colours, checkers
  * and maps of such), so a shadow feeler crossing it needs no pigment
- * lookup.  Image maps and per-triangle textures count as not opaque. */
+ * lookup.  Image maps count as not opaque; so does a kind with textures
+ * of its own (hit_textures) unless it lists them all (all_textures) and
+ * every one is opaque. */
 void render_mark_opaque(Object *o);
 
 /* Light lc after the shadow feeler from p along unit dir over distance

@@ -153,11 +153,25 @@ static bool pigment_opaque(const Pigment *pg, int depth)
     return false;
 }
 
+/* Does texture t (NULL: none given) let no light through anywhere? */
+static bool texture_opaque(const Texture *t)
+{
+    if (!t)
+        t = &texture_default;
+    return texture_is_rgb(t) || pigment_opaque(t->pigment, 0);
+}
+
 void render_mark_opaque(Object *o)
 {
-    const Texture *tx = o->texture ? o->texture : &texture_default;
-    bool opaque = !o->cls->hit_textures &&
-                  (texture_is_rgb(tx) || pigment_opaque(tx->pigment, 0));
+    bool opaque = texture_opaque(o->texture);
+    if (opaque && o->cls->hit_textures) {
+        /* Textures of its own (mesh triangles): all of them opaque. */
+        const Texture *const *all = NULL;
+        int n = o->cls->all_textures ? o->cls->all_textures(o, &all) : -1;
+        opaque = n >= 0;
+        for (int i = 0; i < n && opaque; i++)
+            opaque = !all[i] || texture_opaque(all[i]);
+    }
     if (opaque)
         o->flags |= OBJ_OPAQUE;
     else
@@ -220,6 +234,8 @@ static bool feeler_visit(void *vf, const Object *o)
 {
     Feeler *f = vf;
     f->hl.n = 0;
+    /* Any crossing of an opaque primitive stops the light: one will do. */
+    f->hl.any = (o->flags & OBJ_OPAQUE) && !o->cls->csg;
     bvh_count(f->counts, o, object_intersect(o, f->r, f->tmin, f->tmax, &f->hl));
     for (int k = 0; k < f->hl.n; k++) {
         const Hit *h = &f->hl.hits[k];

@@ -57,6 +57,10 @@ typedef struct HitList {
      * ones: bvh_nearest), so an object may leave out hits that are no
      * nearer than one it listed before them (false after hitlist_init). */
     bool nearest_only;
+    /* The caller stops at the first hit, whichever it is (a shadow feeler
+     * meeting an OBJ_OPAQUE primitive): the kind may append just one.
+     * Never set for CSG nodes.  False after hitlist_init. */
+    bool any;
 } HitList;
 
 /* Inline, as push and free: every ray and every object test uses them
@@ -70,6 +74,7 @@ static inline void hitlist_init(HitList *l, Hit *buf, int cap)
     l->skip = 0;
     l->stop_opaque = false;
     l->nearest_only = false;
+    l->any = false;
 }
 /* The slow paths of push and free (scene.c): a full list grows (onto the
  * heap), a heap list is freed. */
@@ -338,6 +343,11 @@ typedef struct ObjectClass {
      * hit h at object-space point p, as POV-Ray 3.7 defines them for the
      * kind; called only for a hit whose texture uses uv_mapping. */
     void (*uv)(const struct Object *o, Vec3 p, const Hit *h, double uv[2]);
+    /* Optional, with hit_textures (NULL: not known, and the object counts
+     * as one that may let light through): every texture hit_textures can
+     * return, n of them in *tx (NULL entries stand for o->texture); returns
+     * n.  For the renderer's opacity test (render_mark_opaque). */
+    int (*all_textures)(const struct Object *o, const struct Texture *const **tx);
 } ObjectClass;
 
 /* Most textures one hit blends (a mesh triangle with one per vertex). */

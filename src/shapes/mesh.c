@@ -88,6 +88,14 @@ static void mesh_uv(const Object *o, Vec3 p, const Hit *h, double uv[2])
     }
 }
 
+/* Every texture mesh_hit_textures can return: the triangles' own. */
+static int mesh_all_textures(const Object *o, const Texture *const **tx)
+{
+    const Mesh *m = (const Mesh *)o;
+    *tx = m->tex.tex;
+    return m->tex.ntex;
+}
+
 static BBox mesh_bounds(const Object *o) { return ((const Mesh *)o)->box; }
 
 const ObjectClass mesh_class = {
@@ -99,6 +107,7 @@ const ObjectClass mesh_class = {
     .size = sizeof(Mesh),
     .hit_textures = mesh_hit_textures,
     .uv = mesh_uv,
+    .all_textures = mesh_all_textures,
 };
 
 Object *mesh_new(Arena *a, const Vec3 *v, int nv, const Vec3 *n, int nn, MeshTri *tri,

@@ -184,6 +184,8 @@ static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double 
             Hit h = {t, &m->base, (int)i, w[1], w[2]};
             if (hitlist_push(out, h))
                 n++;
+            if (out->any)
+                return n; /* the caller stops at this one */
         }
     }
     return n;
@@ -222,6 +224,8 @@ int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, Hi
             Hit h = {t, &m->base, (int)i, w[1], w[2]};
             if (hitlist_push(out, h))
                 n++;
+            if (out->any)
+                return n; /* the caller stops at this one */
         }
     }
     return n;
