@@ -153,6 +153,50 @@ bool mesh_bvh_build(Arena *a, Mesh *m)
 #define MESH_SMALL_TRIS 16
 #define MESH_SMALL_VERTS 48
 
+/* triangle_ray_shear of vertices v[0..n) with the axes kx, ky, kz as
+ * constants (inlined for each of the six orders): the same operations,
+ * without indexing a vertex's coordinates through memory. */
+static inline void shear_axes(const Vec3 *v, int n, const TriRay *tq, int kx, int ky, int kz,
+                              double *X, double *Y, double *Z)
+{
+    const Vec3 o = tq->o;
+    const double sx = tq->sx, sy = tq->sy, sz = tq->sz;
+    for (int i = 0; i < n; i++) {
+        Vec3 d = v3_sub(v[i], o);
+        double dz = v3_comp(d, kz);
+        X[i] = v3_comp(d, kx) - sx * dz;
+        Y[i] = v3_comp(d, ky) - sy * dz;
+        Z[i] = sz * dz;
+    }
+}
+
+/* Every vertex of mesh m sheared for ray tq. */
+static void shear_all(const Mesh *m, const TriRay *tq, double *X, double *Y, double *Z)
+{
+    const Vec3 *v = m->v;
+    int n = m->nv;
+    switch (tq->kz * 3 + tq->kx) {
+    case 0 * 3 + 1:
+        shear_axes(v, n, tq, 1, 2, 0, X, Y, Z);
+        break;
+    case 0 * 3 + 2:
+        shear_axes(v, n, tq, 2, 1, 0, X, Y, Z);
+        break;
+    case 1 * 3 + 2:
+        shear_axes(v, n, tq, 2, 0, 1, X, Y, Z);
+        break;
+    case 1 * 3 + 0:
+        shear_axes(v, n, tq, 0, 2, 1, X, Y, Z);
+        break;
+    case 2 * 3 + 0:
+        shear_axes(v, n, tq, 0, 1, 2, X, Y, Z);
+        break;
+    default: /* kz 2, kx 1 */
+        shear_axes(v, n, tq, 1, 0, 2, X, Y, Z);
+        break;
+    }
+}
+
 /* mesh_bvh_intersect on a small mesh: every triangle in the order the
  * box traversal visits them (so the hits come in the same order; a
  * triangle the traversal skips has its box missed by the segment, so no
@@ -161,8 +205,7 @@ static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double 
                            HitList *out)
 {
     double X[MESH_SMALL_VERTS], Y[MESH_SMALL_VERTS], Z[MESH_SMALL_VERTS];
-    for (int v = 0; v < m->nv; v++)
-        triangle_ray_shear(tq, m->v[v], &X[v], &Y[v], &Z[v]);
+    shear_all(m, tq, X, Y, Z);
     uint32_t stack[MESH_STACK];
     int sp = 0, n = 0;
     stack[sp++] = 0;
@@ -191,6 +234,60 @@ static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double 
     return n;
 }
 
+/* The box traversal of mesh_bvh_intersect, every triangle sheared on its
+ * own, for the axes kx, ky, kz as constants (see shear_axes). */
+static inline int tree_axes(const Mesh *m, const TriRay *tq, const RayBox *rb, double tmin,
+                            double tmax, HitList *out, int kx, int ky, int kz)
+{
+    uint32_t stack[MESH_STACK];
+    int sp = 0, n = 0;
+    stack[sp++] = 0;
+    while (sp) {
+        const MeshNode *nd = &m->bvh.nodes[stack[--sp]];
+        if (!raybox_hit_f(rb, nd->b6, tmin, tmax))
+            continue;
+        if (nd->count == 0) {
+            stack[sp++] = nd->first;
+            stack[sp++] = nd->first + 1;
+            continue;
+        }
+        for (uint32_t i = nd->first; i < nd->first + nd->count; i++) {
+            const MeshTri *tr = &m->tri[i];
+            const Vec3 p[3] = {m->v[tr->v[0]], m->v[tr->v[1]], m->v[tr->v[2]]};
+            double x[3], y[3], z[3], t, w[3];
+            shear_axes(p, 3, tq, kx, ky, kz, x, y, z);
+            if (!triangle_ray_hit_sheared(x, y, z, tmin, tmax, &t, w))
+                continue;
+            Hit h = {t, &m->base, (int)i, w[1], w[2]};
+            if (hitlist_push(out, h))
+                n++;
+            if (out->any)
+                return n; /* the caller stops at this one */
+        }
+    }
+    return n;
+}
+
+/* tree_axes for the ray's order of axes. */
+static int tree_intersect(const Mesh *m, const TriRay *tq, const RayBox *rb, double tmin,
+                          double tmax, HitList *out)
+{
+    switch (tq->kz * 3 + tq->kx) {
+    case 0 * 3 + 1:
+        return tree_axes(m, tq, rb, tmin, tmax, out, 1, 2, 0);
+    case 0 * 3 + 2:
+        return tree_axes(m, tq, rb, tmin, tmax, out, 2, 1, 0);
+    case 1 * 3 + 2:
+        return tree_axes(m, tq, rb, tmin, tmax, out, 2, 0, 1);
+    case 1 * 3 + 0:
+        return tree_axes(m, tq, rb, tmin, tmax, out, 0, 2, 1);
+    case 2 * 3 + 0:
+        return tree_axes(m, tq, rb, tmin, tmax, out, 0, 1, 2);
+    default: /* kz 2, kx 1 */
+        return tree_axes(m, tq, rb, tmin, tmax, out, 1, 0, 2);
+    }
+}
+
 int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, HitList *out)
 {
     if (!m->bvh.n_nodes)
@@ -203,30 +300,5 @@ int mesh_bvh_intersect(const Mesh *m, const Ray *r, double tmin, double tmax, Hi
         return raybox_hit_f(&rb, m->bvh.nodes[0].b6, tmin, tmax)
                    ? small_intersect(m, &tq, tmin, tmax, out)
                    : 0;
-    uint32_t stack[MESH_STACK];
-    int sp = 0, n = 0;
-    stack[sp++] = 0;
-    while (sp) {
-        const MeshNode *nd = &m->bvh.nodes[stack[--sp]];
-        if (!raybox_hit_f(&rb, nd->b6, tmin, tmax))
-            continue;
-        if (nd->count == 0) {
-            stack[sp++] = nd->first;
-            stack[sp++] = nd->first + 1;
-            continue;
-        }
-        for (uint32_t i = nd->first; i < nd->first + nd->count; i++) {
-            const MeshTri *tr = &m->tri[i];
-            Vec3 p[3] = {m->v[tr->v[0]], m->v[tr->v[1]], m->v[tr->v[2]]};
-            double t, w[3];
-            if (!triangle_ray_hit(p, &tq, tmin, tmax, &t, w))
-                continue;
-            Hit h = {t, &m->base, (int)i, w[1], w[2]};
-            if (hitlist_push(out, h))
-                n++;
-            if (out->any)
-                return n; /* the caller stops at this one */
-        }
-    }
-    return n;
+    return tree_intersect(m, &tq, &rb, tmin, tmax, out);
 }
