@@ -220,6 +220,16 @@ static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double 
             const int32_t *vi = m->tri[i].v;
             const double x[3] = {X[vi[0]], X[vi[1]], X[vi[2]]};
             const double y[3] = {Y[vi[0]], Y[vi[1]], Y[vi[2]]};
+            /* All three vertices strictly on one side of the ray (the
+             * sheared origin) along x or y: the ray is outside the
+             * triangle's box in the sheared plane, so its edge functions,
+             * whose signs are exact (triangle.c), cannot agree, and
+             * triangle_ray_hit_sheared would say no. */
+            if ((x[0] > 0.0 && x[1] > 0.0 && x[2] > 0.0) ||
+                (x[0] < 0.0 && x[1] < 0.0 && x[2] < 0.0) ||
+                (y[0] > 0.0 && y[1] > 0.0 && y[2] > 0.0) ||
+                (y[0] < 0.0 && y[1] < 0.0 && y[2] < 0.0))
+                continue;
             const double z[3] = {Z[vi[0]], Z[vi[1]], Z[vi[2]]};
             double t, w[3];
             if (!triangle_ray_hit_sheared(x, y, z, tmin, tmax, &t, w))
