@@ -197,6 +197,17 @@ static void shear_all(const Mesh *m, const TriRay *tq, double *X, double *Y, dou
     }
 }
 
+/* Do a triangle's three sheared vertices lie strictly on one side of the
+ * ray (the sheared origin) along x or y?  The ray is then outside the
+ * triangle's box in the sheared plane, so its edge functions, whose signs
+ * are exact (triangle.c), cannot agree: triangle_ray_hit_sheared would
+ * say no, after more work. */
+static inline bool off_side(const double x[3], const double y[3])
+{
+    return (x[0] > 0.0 && x[1] > 0.0 && x[2] > 0.0) || (x[0] < 0.0 && x[1] < 0.0 && x[2] < 0.0) ||
+           (y[0] > 0.0 && y[1] > 0.0 && y[2] > 0.0) || (y[0] < 0.0 && y[1] < 0.0 && y[2] < 0.0);
+}
+
 /* mesh_bvh_intersect on a small mesh: every triangle in the order the
  * box traversal visits them (so the hits come in the same order; a
  * triangle the traversal skips has its box missed by the segment, so no
@@ -220,15 +231,7 @@ static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double 
             const int32_t *vi = m->tri[i].v;
             const double x[3] = {X[vi[0]], X[vi[1]], X[vi[2]]};
             const double y[3] = {Y[vi[0]], Y[vi[1]], Y[vi[2]]};
-            /* All three vertices strictly on one side of the ray (the
-             * sheared origin) along x or y: the ray is outside the
-             * triangle's box in the sheared plane, so its edge functions,
-             * whose signs are exact (triangle.c), cannot agree, and
-             * triangle_ray_hit_sheared would say no. */
-            if ((x[0] > 0.0 && x[1] > 0.0 && x[2] > 0.0) ||
-                (x[0] < 0.0 && x[1] < 0.0 && x[2] < 0.0) ||
-                (y[0] > 0.0 && y[1] > 0.0 && y[2] > 0.0) ||
-                (y[0] < 0.0 && y[1] < 0.0 && y[2] < 0.0))
+            if (off_side(x, y))
                 continue;
             const double z[3] = {Z[vi[0]], Z[vi[1]], Z[vi[2]]};
             double t, w[3];
@@ -266,7 +269,7 @@ static inline int tree_axes(const Mesh *m, const TriRay *tq, const RayBox *rb, d
             const Vec3 p[3] = {m->v[tr->v[0]], m->v[tr->v[1]], m->v[tr->v[2]]};
             double x[3], y[3], z[3], t, w[3];
             shear_axes(p, 3, tq, kx, ky, kz, x, y, z);
-            if (!triangle_ray_hit_sheared(x, y, z, tmin, tmax, &t, w))
+            if (off_side(x, y) || !triangle_ray_hit_sheared(x, y, z, tmin, tmax, &t, w))
                 continue;
             Hit h = {t, &m->base, (int)i, w[1], w[2]};
             if (hitlist_push(out, h))
