@@ -212,8 +212,7 @@ static inline bool off_side(const double x[3], const double y[3])
  * box traversal visits them (so the hits come in the same order; a
  * triangle the traversal skips has its box missed by the segment, so no
  * hit). */
-static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double tmax,
-                           HitList *out)
+static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double tmax, HitList *out)
 {
     double X[MESH_SMALL_VERTS], Y[MESH_SMALL_VERTS], Z[MESH_SMALL_VERTS];
     shear_all(m, tq, X, Y, Z);

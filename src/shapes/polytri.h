@@ -110,7 +110,7 @@ static inline int tri_sign_certain(double a, double b, double c, double d)
 /* The test on a triangle's three sheared vertices (triangle_ray_hit's
  * second step), inline: a mesh runs it for every triangle it tries. */
 static inline bool triangle_ray_hit_sheared(const double X[3], const double Y[3], const double Z[3],
-                              double tmin, double tmax, double *tout, double b[3])
+                                            double tmin, double tmax, double *tout, double b[3])
 {
     /* U weights p0 (edge p1 p2), V weights p1 (edge p2 p0), W weights p2.
      * A hit needs all three of one sign (or zero).  Most triangles a ray
@@ -144,6 +144,5 @@ static inline bool triangle_ray_hit_sheared(const double X[3], const double Y[3]
     b[2] = W / det;
     return true;
 }
-
 
 #endif /* PT_SHAPES_POLYTRI_H */
