@@ -161,6 +161,94 @@ int main(void)
     printf("watertight: %d rays at shared vertices and edges of %d triangles, %d slipped\n",
            rays, ont, slips);
 
+    /* 2b. small meshes (at most 16 triangles: every triangle tested, the
+     * vertices sheared once per ray) against brute force, in full and with
+     * HitList.any (one hit when there is any); and the level-0 octahedron
+     * (8 triangles) watertight through its vertices and edge midpoints. */
+    {
+        int sbad = 0, sany = 0, shits = 0;
+        for (int mi = 0; mi < 300; mi++) {
+            int snt = 1 + mi % 16;
+            Vec3 sv[48];
+            MeshTri stri[16], st0[16];
+            for (int i = 0; i < snt; i++) {
+                Vec3 c = v3(rnd() * 2 - 1, rnd() * 2 - 1, rnd() * 2 - 1);
+                for (int k = 0; k < 3; k++) {
+                    /* Every other triangle reuses its predecessor's edge. */
+                    int shared = i > 0 && i % 2 && k < 2;
+                    sv[3 * i + k] = shared ? sv[3 * (i - 1) + k + 1]
+                                           : v3_add(c, v3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5));
+                    stri[i].v[k] = 3 * i + k;
+                    stri[i].n[k] = -1;
+                }
+                stri[i].tex = -1;
+                st0[i] = stri[i];
+            }
+            Object *smesh = mesh_new(&a, sv, 3 * snt, NULL, 0, stri, snt, NULL);
+            object_prepare(smesh);
+            for (int k = 0; k < 100; k++) {
+                Ray r = {v3(rnd() * 4 - 2, rnd() * 4 - 2, -4),
+                         v3_norm(v3(rnd() - 0.5, rnd() - 0.5, 1))};
+                double tn;
+                int n = count_hits(smesh, r, &tn), nb = 0;
+                double tb = INFINITY;
+                for (int i = 0; i < snt; i++) {
+                    Vec3 p[3] = {sv[st0[i].v[0]], sv[st0[i].v[1]], sv[st0[i].v[2]]};
+                    double th, w[3];
+                    if (triangle_ray(p, &r, 0, 1e30, &th, w)) {
+                        nb++;
+                        tb = fmin(tb, th);
+                    }
+                }
+                shits += nb;
+                sbad += n != nb || (nb && tn != tb);
+                Hit buf[4];
+                HitList hl;
+                hitlist_init(&hl, buf, 4);
+                hl.any = true;
+                int na = object_intersect(smesh, &r, 0, 1e30, &hl);
+                hitlist_free(&hl);
+                sany += na != (nb > 0);
+            }
+        }
+        check(sbad == 0, "small meshes: hits equal brute-force hits");
+        check(sany == 0, "small meshes: HitList.any gives one hit when there is any");
+        printf("small meshes: 30000 rays, %d hits, %d differ, %d wrong with any\n", shits, sbad,
+               sany);
+        Vec3 o0v[24];
+        MeshTri o0t[8];
+        int o0n = octa(o0v, o0t, 0);
+        Object *o0 = mesh_new(&a, o0v, 3 * o0n, NULL, 0, o0t, o0n, NULL);
+        object_prepare(o0);
+        int orays = 0, oslips = 0;
+        for (int i = 0; i < o0n; i++)
+            for (int e = 0; e < 4; e++) {
+                const MeshTri *tr = &((const Mesh *)o0)->tri[i];
+                Vec3 p0 = o0v[tr->v[0]], p1 = o0v[tr->v[1]], p2 = o0v[tr->v[2]];
+                Vec3 target = e == 0   ? p0
+                              : e == 1 ? v3_scale(v3_add(p0, p1), 0.5)
+                              : e == 2 ? v3_scale(v3_add(p1, p2), 0.5)
+                                       : v3_scale(v3_add(p2, p0), 0.5);
+                for (int k = 0; k < 100; k++) {
+                    Vec3 org = v3(rnd() * 8 - 4, rnd() * 8 - 4, rnd() * 8 - 4);
+                    if (v3_len(org) < 2)
+                        continue;
+                    Ray r = {org, v3_norm(v3_sub(target, org))};
+                    /* Keep the rays that enter the solid |x|+|y|+|z| <= 1
+                     * there (not those that only touch its apex or edge). */
+                    Vec3 q = v3_madd(target, r.d, 1e-3);
+                    if (!(fabs(q.x) + fabs(q.y) + fabs(q.z) < 1.0 - 1e-9))
+                        continue;
+                    double tn;
+                    orays++;
+                    oslips += count_hits(o0, r, &tn) == 0;
+                }
+            }
+        check(oslips == 0, "small mesh: no ray through shared vertices/edges slips through");
+        printf("small watertight: %d rays at the vertices and edges of 8 triangles, %d slipped\n",
+               orays, oslips);
+    }
+
     /* 3. inside_vector parity */
     Mesh *mm = (Mesh *)om;
     mm->has_inside = true;
