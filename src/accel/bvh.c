@@ -436,7 +436,7 @@ static bool shaft_object(const BvhShaft *s, const Object *o, const double lo[3],
  * it (so the order among several such objects matters)? */
 static bool shaft_filters(const Object *o)
 {
-    return !(o->flags & OBJ_OPAQUE) || o->cls->csg;
+    return !(o->flags & OBJ_OPAQUE); /* never set on CSG nodes */
 }
 
 bool bvh_shaft_list(const Bvh *b, const BvhShaft *s, unsigned skip_flags, BvhShaftList *out)

@@ -181,7 +181,7 @@ typedef struct BvhShaftList {
  * than BVH_SHAFT_MAX objects qualify, or when the order could differ: b's
  * tree splits along an axis on which feelers of the shaft run both ways,
  * and more than one object of the list could let light through (not
- * OBJ_OPAQUE, or CSG), so the order of the filtering could round
+ * OBJ_OPAQUE, which CSG nodes never are), so the order of the filtering could round
  * differently. */
 bool bvh_shaft_list(const Bvh *b, const BvhShaft *s, unsigned skip_flags, BvhShaftList *out);
 

@@ -154,7 +154,8 @@ Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light
                           Vec3 ldir, double ldist, double tmin);
 
 /* Set or clear OBJ_OPAQUE on o and, for CSG, on its children (once per
- * render, after object_prepare): set where every pigment the object can
+ * render, after object_prepare; never set on a CSG node itself, whose
+ * crossings are its leaves'): set where every pigment the object can
  * show has zero filter and transmit everywhere (solid colours, checkers
  * and maps of such), so a shadow feeler crossing it needs no pigment
  * lookup.  Image maps count as not opaque; so does a kind with textures

@@ -172,7 +172,8 @@ void render_mark_opaque(Object *o)
         for (int i = 0; i < n && opaque; i++)
             opaque = !all[i] || texture_opaque(all[i]);
     }
-    if (opaque)
+    /* A CSG node's crossings are its leaves': the flag goes on those. */
+    if (opaque && !o->cls->csg)
         o->flags |= OBJ_OPAQUE;
     else
         o->flags &= ~OBJ_OPAQUE;
@@ -235,7 +236,7 @@ static bool feeler_visit(void *vf, const Object *o)
     Feeler *f = vf;
     f->hl.n = 0;
     /* Any crossing of an opaque primitive stops the light: one will do. */
-    f->hl.any = (o->flags & OBJ_OPAQUE) && !o->cls->csg;
+    f->hl.any = (o->flags & OBJ_OPAQUE) != 0; /* never on CSG nodes */
     bvh_count(f->counts, o, object_intersect(o, f->r, f->tmin, f->tmax, &f->hl));
     for (int k = 0; k < f->hl.n; k++) {
         const Hit *h = &f->hl.hits[k];

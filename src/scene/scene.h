@@ -362,7 +362,8 @@ enum {
     OBJ_DOUBLE_ILLUMINATE = 1u << 5,
     OBJ_NO_RADIOSITY = 1u << 6, /* invisible to radiosity sample rays */
     /* Set by the renderer before tracing (render_mark_opaque): no point
-     * of the surface lets light through (zero filter and transmit). */
+     * of the surface lets light through (zero filter and transmit).  Only
+     * on primitives (a CSG node's crossings are its leaves'). */
     OBJ_OPAQUE = 1u << 7
 };
 
