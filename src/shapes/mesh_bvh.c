@@ -148,8 +148,9 @@ bool mesh_bvh_build(Arena *a, Mesh *m)
 }
 
 /* A mesh this small (triangles, vertices) is intersected without its
- * boxes below the root, each vertex sheared once per ray: coincident_faces' 12-triangle
- * cubes had 11.3 of their 12 triangles tested per ray through the boxes. */
+ * boxes below the root, each vertex sheared once per ray: coincident_faces'
+ * 12-triangle cubes had 11.3 of their 12 triangles tested per ray through
+ * the boxes. */
 #define MESH_SMALL_TRIS 16
 #define MESH_SMALL_VERTS 48
 
