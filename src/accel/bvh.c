@@ -301,6 +301,14 @@ void bvh_shaft_init(BvhShaft *s, Vec3 p, Vec3 lo, Vec3 hi, double tmin)
         s->hlo[a] = pp[a] < s->lo[a] ? pp[a] : s->lo[a];
         s->hhi[a] = pp[a] > s->hi[a] ? pp[a] : s->hi[a];
     }
+    /* The L1 norm is separable: its largest value over the corners takes
+     * the larger magnitude on each axis. */
+    s->dmax = 0.0;
+    for (int a = 0; a < 3; a++) {
+        s->rlo[a] = s->lo[a] - s->p[a];
+        s->rhi[a] = s->hi[a] - s->p[a];
+        s->dmax += fabs(s->rlo[a]) > fabs(s->rhi[a]) ? fabs(s->rlo[a]) : fabs(s->rhi[a]);
+    }
     /* The separating lines worth trying: through p and a corner c of the
      * box's projection, with the whole projection on one side.  The
      * projection lies in c + {a e1 + b e2 : a, b >= 0}, e1 and e2 its
@@ -308,9 +316,9 @@ void bvh_shaft_init(BvhShaft *s, Vec3 p, Vec3 lo, Vec3 hi, double tmin)
      * both edges are: side(x, y) = cx y - cy x is linear. */
     s->n_lines = 0;
     for (int k = 0; k < 3; k++) {
-        int i = (k + 1) % 3, j = (k + 2) % 3;
-        const double lx[2] = {s->lo[i] - s->p[i], s->hi[i] - s->p[i]};
-        const double ly[2] = {s->lo[j] - s->p[j], s->hi[j] - s->p[j]};
+        static const int next[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+        int i = next[k][0], j = next[k][1];
+        const double lx[2] = {s->rlo[i], s->rhi[i]}, ly[2] = {s->rlo[j], s->rhi[j]};
         for (int c = 0; c < 4; c++) {
             double cx = lx[c & 1], cy = ly[c >> 1];
             if (cx == 0.0 && cy == 0.0)
@@ -330,15 +338,6 @@ void bvh_shaft_init(BvhShaft *s, Vec3 p, Vec3 lo, Vec3 hi, double tmin)
             s->line[s->n_lines].pos = pos;
             s->n_lines++;
         }
-    }
-    s->dmax = 0.0;
-    for (int c = 0; c < 8; c++) {
-        double d = 0.0;
-        for (int a = 0; a < 3; a++) {
-            s->corner[c][a] = (c >> a & 1 ? s->hi[a] : s->lo[a]) - s->p[a];
-            d += fabs(s->corner[c][a]);
-        }
-        s->dmax = d > s->dmax ? d : s->dmax;
     }
 }
 
@@ -405,12 +404,13 @@ static bool shaft_plane(const BvhShaft *s, const Plane *pl)
     double g = pl->dist - (n[0] * s->p[0] + n[1] * s->p[1] + n[2] * s->p[2]);
     double gerr = BVH_SHAFT_PLANE_ERR * (fabs(pl->dist) + fabs(n[0] * s->p[0]) +
                                          fabs(n[1] * s->p[1]) + fabs(n[2] * s->p[2]));
-    double hmin = INFINITY, hmax = -INFINITY;
-    for (int c = 0; c < 8; c++) {
-        const double *v = s->corner[c];
-        double h = n[0] * v[0] + n[1] * v[1] + n[2] * v[2];
-        hmin = h < hmin ? h : hmin;
-        hmax = h > hmax ? h : hmax;
+    /* n.(c - p) over the corners: each axis's term is least (largest) at
+     * lo or hi independently. */
+    double hmin = 0.0, hmax = 0.0;
+    for (int a = 0; a < 3; a++) {
+        double u = n[a] * s->rlo[a], w = n[a] * s->rhi[a];
+        hmin += u < w ? u : w;
+        hmax += u > w ? u : w;
     }
     double dmax = s->dmax, slope = BVH_SHAFT_PLANE_SLOPE * dmax;
     if (hmin > slope) { /* n.d > 0 for every feeler */

@@ -147,8 +147,8 @@ typedef struct BvhShaft {
         bool neg, pos; /* the box lies on the side <= 0, >= 0 */
     } line[12];
     int n_lines;
-    double corner[8][3]; /* the box's corners - p */
-    double dmax;         /* largest |corner - p|_1 */
+    double rlo[3], rhi[3]; /* the box's lo and hi - p */
+    double dmax;           /* largest |corner - p|_1 */
 } BvhShaft;
 
 /* The shaft from p to the box [lo, hi] (unpadded: the box of every point
