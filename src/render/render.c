@@ -255,12 +255,14 @@ static Sample method1_grid(const RenderCtx *c, RenderCounters *cnt, Pass *p, siz
  * sum of |dr|+|dg|+|db|, against the threshold) with its left and upper
  * neighbours: inside the block with their current value, which is already
  * the supersampled one if that neighbour was supersampled before; outside
- * the block with their centre sample.  On a difference p is supersampled,
- * and so is that neighbour if it lies in the block and was not yet.
- * Fitted on two 160x120 scenes by simulating the rule on POV-Ray's own
- * centre and supersampled images: it reproduces POV-Ray's +A output but for
- * 2 of 19200 pixels (+A0.1 +R4) and 11 (+A0.3 +R3); without blocks 5 and
- * 43, comparing centres only 205 and 392.  Blocks read only centre samples
+ * the block with their centre sample, traced outside the window for its
+ * top row and left column.  On a difference p is supersampled, and so is
+ * that neighbour if it lies in the block and was not yet.  Fitted on two
+ * 160x120 scenes by simulating the rule on POV-Ray's own centre and
+ * supersampled images (without blocks 5 and 43 pixels off, comparing
+ * centres only 205 and 392); it reproduces POV-Ray's +A output exactly
+ * (no pixel off by more than 2/255) on the showcase, checker, camera,
+ * antialias and lights scenes at +A0.1 +R3 and +A0.3 +R2.  Blocks read only centre samples
  * of other blocks, so they run in parallel and the image does not depend
  * on the thread count. */
 static void method1_block(Pass *p, RenderCounters *cnt, int blk)
@@ -285,15 +287,29 @@ static void method1_block(Pass *p, RenderCounters *cnt, int blk)
         for (int x = bx0 > p->x0 ? bx0 - 1 : bx0; x < bx1; x++)
             sample_aa_map(&p->samples[(size_t)y * w + (size_t)x], ig,
                           cg[(y - by0 + 1) * M1_SPAN + (x - bx0 + 1)]);
+    /* The window's top row and left column are compared with centre
+     * samples of the row above and the column left of the window, traced
+     * here (they are not pixels of the window; measured: without them 5
+     * top-row pixels of scenes/checker.pov and 2 left-column ones of the
+     * showcase at 160x120 +A0.1 +R3 are not supersampled where POV-Ray's
+     * are). */
+    bool top = by0 == p->y0, left = bx0 == p->x0;
+    if (top)
+        for (int x = bx0; x < bx1; x++) {
+            Sample t = render_sample_at(c, cnt, x + 0.5, by0 - 0.5);
+            sample_aa_map(&t, ig, cg[x - bx0 + 1]);
+        }
+    if (left)
+        for (int y = by0; y < by1; y++) {
+            Sample t = render_sample_at(c, cnt, bx0 - 0.5, y + 0.5);
+            sample_aa_map(&t, ig, cg[(y - by0 + 1) * M1_SPAN]);
+        }
     for (int y = by0; y < by1; y++) {
         for (int x = bx0; x < bx1; x++) {
             size_t i = (size_t)y * w + (size_t)x;
             const double *cp = cg[(y - by0 + 1) * M1_SPAN + (x - bx0 + 1)];
             bool ss = false;
             for (int k = 0; k < 2; k++) {
-                bool exists = k == 0 ? x > p->x0 : y > p->y0;
-                if (!exists)
-                    continue;
                 size_t j = k == 0 ? i - 1 : i - w;
                 bool inside = k == 0 ? x > bx0 : y > by0;
                 /* The neighbour's current value: its grid value once
