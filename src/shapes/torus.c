@@ -94,6 +94,13 @@ static int torus_intersect(const Object *o, const Ray *r, double tmin, double tm
     double XX = v3_dot(X, X);
     if (XX > umax * umax)
         return 0;
+    /* The tube lies in the slab |y| <= rho: a ray whose part inside the
+     * bounding sphere stays out of it misses (u is the distance along D
+     * from X, the ray's point nearest the centre). */
+    double uh = sqrt(umax * umax - XX), ylim = rho * (1.0 + TORUS_BOUND_EPS);
+    double ya = X.y - uh * D.y, yb = X.y + uh * D.y;
+    if ((ya > ylim && yb > ylim) || (ya < -ylim && yb < -ylim))
+        return 0;
     double f = v3_dot(X, D);
     double e = XX + 1.0 - rho * rho;
     double s = len2(X.x, X.z);
