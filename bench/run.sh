@@ -139,6 +139,10 @@ bench spheres_1m "$src/bench/scenes/parse_spheres_1m.pov" 3 $base
 # settings as switches (320x276 +A0.1; -J and the ASE area light's own
 # jitter left as ASE has it, so the two pictures differ by the jitter).
 ase_dir="$b/bench/ase_large"
+if [ ! -s "$ase_dir/large.pov" ] && ! /usr/bin/python3 -c 'import ase' 2>/dev/null; then
+    # Only when the run includes this scene (SCENES unset or naming it).
+    case " ${SCENES:-ase_108k} " in *" ase_108k "*) bench_install python3-ase || true ;; esac
+fi
 if [ ! -s "$ase_dir/large.pov" ] && [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import ase' 2>/dev/null; then
     mkdir -p "$ase_dir" && sh "$src/scenes/exporters/ase/generate.sh" large "$ase_dir" >/dev/null
 fi
