@@ -2,10 +2,12 @@
 # deps.sh — install the Debian 12 packages povtrace needs to build, test and
 # benchmark, if any is missing.  Run as root (or with sudo available).
 set -e
+# povray and its includes make the reference renders; povray-examples holds
+# the teapot sample that tests/patch_teapot.sh renders in place.
 PKGS="gcc g++ make autoconf automake pkg-config libc6-dev
 libpng-dev libopenimageio-dev openimageio-tools
 libcgal-dev libgmp-dev libmpfr-dev
-povray povray-includes"
+povray povray-includes povray-examples"
 missing=""
 for p in $PKGS; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing="$missing $p"
