@@ -43,6 +43,16 @@ for f in "$top"/tests/lang/*.pov; do
     want="$here/lang/$name.txt"
     pov_messages "$f" > "$tmp/$name.txt"
     if [ $check -eq 1 ]; then
+        # POV-Ray's messages for these files are the same every run, but on
+        # a loaded machine a run now and then prints nothing at all (seen in
+        # CI: every line of values.pov missing): a difference is checked
+        # twice more before it counts, which a real change survives.
+        for try in 2 3; do
+            cmp -s "$tmp/$name.txt" "$want" && break
+            echo "make-lang-refs: $name differs on try $((try - 1)); POV-Ray's log ends:" >&2
+            tail -n 5 "$tmp/log" >&2
+            pov_messages "$f" > "$tmp/$name.txt"
+        done
         if cmp -s "$tmp/$name.txt" "$want"; then
             echo "current $name"
         else
