@@ -261,7 +261,6 @@ Rgb render_area_shadow(const RenderCtx *ctx, RenderCounters *cnt, const Light *l
     BBox lb = area_sample_box(l);
     bvh_shaft_init(&sh, p, lb.lo, lb.hi, tmin);
     BvhShaftList list;
-    RenderAreaSampler sampler = area_light_sample;
     if (bvh_shaft_list(&ctx->bvh, &sh, OBJ_NO_SHADOW, &list)) {
         a.objs = &list.sub;
         if (list.sub.n_prims == 0 && list.sub.n_unbounded == 0) {
@@ -282,5 +281,5 @@ Rgb render_area_shadow(const RenderCtx *ctx, RenderCounters *cnt, const Light *l
             return cnt->area_clear_out[li];
         }
     }
-    return render_area_combine(l->area_n1, l->area_n2, l->area_adaptive, sampler, &a);
+    return render_area_combine(l->area_n1, l->area_n2, l->area_adaptive, area_light_sample, &a);
 }

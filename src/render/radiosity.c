@@ -773,6 +773,22 @@ bool radiosity_pass_end(RadCache *c)
 
 /* ---- lookups --------------------------------------------------------- */
 
+/* Room in the array *arr of *cap elements of `elem` bytes, n in use, for
+ * one more: doubled when full (64 to begin with); false when out of
+ * memory (the array is then as it was). */
+static bool room_for_one(void **arr, int *cap, int n, size_t elem)
+{
+    if (n < *cap)
+        return true;
+    int nc = *cap ? 2 * *cap : 64;
+    void *na = pt_realloc(*arr, (size_t)nc * elem);
+    if (!na)
+        return false;
+    *arr = na;
+    *cap = nc;
+    return true;
+}
+
 /* A lookup under way: the point, its bound, the usable entries found so
  * far (in l->use) and, per level of the order grid, the least corner of
  * the 2 x 2 x 2 cells nearest the point (computed when first needed). */
@@ -835,15 +851,9 @@ static inline void look_try(RadLook *k, const RadRec *r)
         return;
     }
     RadLocal *l = k->l;
-    if (k->nuse == l->ucap) {
-        int cap = l->ucap ? 2 * l->ucap : 64;
-        RadUse *u = pt_realloc(l->use, (size_t)cap * sizeof *u);
-        if (!u) {
-            l->nomem = true;
-            return;
-        }
-        l->use = u;
-        l->ucap = cap;
+    if (k->nuse == l->ucap && !room_for_one((void **)&l->use, &l->ucap, k->nuse, sizeof *l->use)) {
+        l->nomem = true;
+        return;
     }
     l->use[k->nuse++] = (RadUse){order, w, r->idx};
 }
@@ -1075,22 +1085,9 @@ bool radiosity_local_add(RadLocal *l, const RadEntry *e)
         l->ndepth = nd;
     }
     RadRecs *rl = &l->depth[d];
-    if (rl->n == rl->cap) {
-        int cap = rl->cap ? 2 * rl->cap : 64;
-        RadRec *nr = pt_realloc(rl->r, (size_t)cap * sizeof *nr);
-        if (!nr)
-            goto nomem;
-        rl->r = nr;
-        rl->cap = cap;
-    }
-    if (l->n == l->cap) {
-        int cap = l->cap ? 2 * l->cap : 64;
-        RadEntry *ne = pt_realloc(l->e, (size_t)cap * sizeof *ne);
-        if (!ne)
-            goto nomem;
-        l->e = ne;
-        l->cap = cap;
-    }
+    if (!room_for_one((void **)&rl->r, &rl->cap, rl->n, sizeof *rl->r) ||
+        !room_for_one((void **)&l->e, &l->cap, l->n, sizeof *l->e))
+        goto nomem;
     rl->r[rl->n++] = (RadRec){.p = e->p, .r = e->r, .n = e->n, .idx = l->n};
     l->e[l->n++] = *e;
     return true;
