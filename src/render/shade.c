@@ -235,8 +235,6 @@ static bool feeler_visit(void *vf, const Object *o)
 {
     Feeler *f = vf;
     f->hl.n = 0;
-    /* Any crossing of an opaque primitive stops the light: one will do. */
-    f->hl.any = (o->flags & OBJ_OPAQUE) != 0; /* never on CSG nodes */
     bvh_count(f->counts, o, object_intersect(o, f->r, f->tmin, f->tmax, &f->hl));
     for (int k = 0; k < f->hl.n; k++) {
         const Hit *h = &f->hl.hits[k];

@@ -57,10 +57,6 @@ typedef struct HitList {
      * ones: bvh_nearest), so an object may leave out hits that are no
      * nearer than one it listed before them (false after hitlist_init). */
     bool nearest_only;
-    /* The caller stops at the first hit, whichever it is (a shadow feeler
-     * meeting an OBJ_OPAQUE primitive): the kind may append just one.
-     * Never set for CSG nodes.  False after hitlist_init. */
-    bool any;
 } HitList;
 
 /* Inline, as push and free: every ray and every object test uses them
@@ -74,7 +70,6 @@ static inline void hitlist_init(HitList *l, Hit *buf, int cap)
     l->skip = 0;
     l->stop_opaque = false;
     l->nearest_only = false;
-    l->any = false;
 }
 /* The slow paths of push and free (scene.c): a full list grows (onto the
  * heap), a heap list is freed. */

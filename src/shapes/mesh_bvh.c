@@ -240,7 +240,7 @@ static int small_intersect(const Mesh *m, const TriRay *tq, double tmin, double 
             Hit h = {t, &m->base, (int)i, w[1], w[2]};
             if (hitlist_push(out, h))
                 n++;
-            if (out->any)
+            if (out->stop_opaque && (m->base.flags & OBJ_OPAQUE))
                 return n; /* the caller stops at this one */
         }
     }
@@ -274,7 +274,7 @@ static inline int tree_axes(const Mesh *m, const TriRay *tq, const RayBox *rb, d
             Hit h = {t, &m->base, (int)i, w[1], w[2]};
             if (hitlist_push(out, h))
                 n++;
-            if (out->any)
+            if (out->stop_opaque && (m->base.flags & OBJ_OPAQUE))
                 return n; /* the caller stops at this one */
         }
     }

@@ -162,8 +162,9 @@ int main(void)
            rays, ont, slips);
 
     /* 2b. small meshes (at most 16 triangles: every triangle tested, the
-     * vertices sheared once per ray) against brute force, in full and with
-     * HitList.any (one hit when there is any); and the level-0 octahedron
+     * vertices sheared once per ray) against brute force, in full and in a
+     * shadow feeler's list (one hit when there is any if the mesh is
+     * opaque, all of them if not); and the level-0 octahedron
      * (8 triangles) watertight through its vertices and edge midpoints. */
     {
         int sbad = 0, sany = 0, shits = 0;
@@ -202,18 +203,25 @@ int main(void)
                 }
                 shits += nb;
                 sbad += n != nb || (nb && tn != tb);
-                Hit buf[4];
+                /* A shadow feeler's list (stop_opaque): an OBJ_OPAQUE mesh
+                 * may end it at its first hit; a mesh that lets light
+                 * through lists every hit. */
+                Hit buf[16];
                 HitList hl;
-                hitlist_init(&hl, buf, 4);
-                hl.any = true;
+                hitlist_init(&hl, buf, 16);
+                hl.stop_opaque = true;
+                smesh->flags |= OBJ_OPAQUE;
                 int na = object_intersect(smesh, &r, 0, 1e30, &hl);
+                hl.n = 0;
+                smesh->flags &= ~OBJ_OPAQUE;
+                int nall = object_intersect(smesh, &r, 0, 1e30, &hl);
                 hitlist_free(&hl);
-                sany += na != (nb > 0);
+                sany += na != (nb > 0) || nall != nb;
             }
         }
         check(sbad == 0, "small meshes: hits equal brute-force hits");
-        check(sany == 0, "small meshes: HitList.any gives one hit when there is any");
-        printf("small meshes: 30000 rays, %d hits, %d differ, %d wrong with any\n", shits, sbad,
+        check(sany == 0, "small meshes: a feeler's list has one hit of an opaque mesh, all of another");
+        printf("small meshes: 30000 rays, %d hits, %d differ, %d wrong in a feeler's list\n", shits, sbad,
                sany);
         Vec3 o0v[24];
         MeshTri o0t[8];
