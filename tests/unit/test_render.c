@@ -426,6 +426,46 @@ static void test_interior_fade(void)
           "scales the colour it is given");
 }
 
+/* Antialiasing method 1 at the window's edges: POV-Ray compares the top
+ * row with centre samples of the row above the window and the left
+ * column with those of the column left of it.  Two white boxes (ambient
+ * 1) cover only the outer quarter of the top row's and of the left
+ * column's pixels, above and left of their centres: the centre samples
+ * there are black, the samples outside the window white, so those pixels
+ * are supersampled and take some white; the next row and column stay
+ * black. */
+static void test_aa_window_edges(void)
+{
+    Scene *s = base_scene();
+    Finish f = finish_default;
+    f.ambient = rgb(1, 1, 1);
+    f.diffuse = 0.0;
+    Texture *white = make_texture(s, colour(1, 1, 1, 0, 0), f);
+    /* Screen y = Y / 5 at the boxes' front face z = 5: the top row spans
+     * y in (0.375, 0.5) with its centres at 0.4375.  The boxes are thin
+     * (to z = 5.01), so no centre ray meets their inner side faces. */
+    Object *top = box_new(&s->arena, v3(-10, 0.46 * 5, 5), v3(10, 20, 5.01));
+    Object *left = box_new(&s->arena, v3(-20, -20, 5), v3(-0.46 * 5, 20, 5.01));
+    top->texture = left->texture = white;
+    scene_add_object(s, top);
+    scene_add_object(s, left);
+    int w = 8, h = 8;
+    float *b = render(s, w, h, 1, 1, 1, NULL);
+    int top_ss = 1, left_ss = 1, inner = 1;
+    for (int x = 1; x < w; x++)
+        top_ss &= px(b, w, x, 0)[0] > 0.0f;
+    for (int y = 1; y < h; y++)
+        left_ss &= px(b, w, 0, y)[0] > 0.0f;
+    for (int y = 1; y < h; y++)
+        for (int x = 1; x < w; x++)
+            inner &= px(b, w, x, y)[0] == 0.0f;
+    check(top_ss, "AA method 1: the top row is compared with the row above the window");
+    check(left_ss, "AA method 1: the left column is compared with the column left of the window");
+    check(inner, "AA method 1: pixels whose neighbours and centres are black stay black");
+    free(b);
+    scene_free(s);
+}
+
 int main(void)
 {
     test_interior_fade();
@@ -436,6 +476,7 @@ int main(void)
     test_shadows();
     test_transmit_reflect();
     test_threads();
+    test_aa_window_edges();
     printf("test_render: %d checks, %d failures\n", checks, failures);
     return failures ? 1 : 0;
 }
