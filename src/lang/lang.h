@@ -524,9 +524,6 @@ void tex_inherit_note(Parser *P, const Texture *to, const Texture *from);
 /* Refuse (an error at `use`) a texture put on an object that holds a
  * feature not rendered yet; nothing while a declaration is parsed. */
 void tex_check_usable(Parser *P, const Texture *t, const Token *use);
-/* Can texture t's pigment have filter or transmit somewhere (so that what
- * lies under it would show)? */
-bool tex_may_show_through(const Texture *t);
 /* At 'normal' in texture t: read the block, keep nothing, note it on t. */
 void tex_skip_normal(Parser *P, Texture *t);
 

@@ -105,7 +105,7 @@ static bool parse_modifier(Parser *P, Object **op)
          * refused rather than drawn without what lies under it. */
         Token at = P->tok;
         Texture *t = tex_parse_texture(P);
-        if (o->texture && tex_may_show_through(t))
+        if (o->texture && !texture_opaque(t))
             lang_error_at(P, &at, PT_ERR_UNSUPPORTED,
                           "a texture with filter or transmit layered over the object's own "
                           "texture (layered textures) is not supported yet");

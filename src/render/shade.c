@@ -117,50 +117,6 @@ static double spot_factor(const Light *l, Vec3 ldir)
     return k;
 }
 
-/* Deepest nesting of pigments (checker in pigment_map in ...) looked into
- * by pigment_opaque; deeper ones count as not opaque (only slower). */
-#define SHADE_OPAQUE_DEPTH 16
-
-/* Is every colour pigment pg can give free of filter and transmit?  Maps
- * blend their entries linearly, so entries of zero filter and transmit
- * give zero everywhere.  Image maps may hold either: not opaque. */
-static bool pigment_opaque(const Pigment *pg, int depth)
-{
-    if (!pg)
-        return true; /* pigment_default: black */
-    if (depth > SHADE_OPAQUE_DEPTH)
-        return false;
-    switch (pg->kind) {
-    case PIG_SOLID:
-        return pg->colour.f == 0.0 && pg->colour.t == 0.0;
-    case PIG_INLINE_RGB:
-        return true; /* compact textures have neither */
-    case PIG_CHECKER:
-        return pigment_opaque(pg->sub[0], depth + 1) && pigment_opaque(pg->sub[1], depth + 1);
-    case PIG_PATTERN: {
-        const BlendMap *m = pg->map ? pg->map : pattern_default_map(pg->pattern);
-        for (int i = 0; i < m->n; i++) {
-            const MapEntry *e = &m->e[i];
-            if (e->pigment ? !pigment_opaque(e->pigment, depth + 1)
-                           : e->colour.f != 0.0 || e->colour.t != 0.0)
-                return false;
-        }
-        return true;
-    }
-    case PIG_IMAGE:
-        return false;
-    }
-    return false;
-}
-
-/* Does texture t (NULL: none given) let no light through anywhere? */
-static bool texture_opaque(const Texture *t)
-{
-    if (!t)
-        t = &texture_default;
-    return texture_is_rgb(t) || pigment_opaque(t->pigment, 0);
-}
-
 void render_mark_opaque(Object *o)
 {
     bool opaque = texture_opaque(o->texture);

@@ -143,3 +143,41 @@ bool scene_add_light(Scene *s, const Light *l)
     s->lights[s->n_lights++] = *l;
     return true;
 }
+
+static bool pigment_opaque_at(const Pigment *p, int depth)
+{
+    if (!p)
+        return true;
+    if (depth > PIGMENT_OPAQUE_DEPTH)
+        return false;
+    switch (p->kind) {
+    case PIG_SOLID:
+        return p->colour.f == 0.0 && p->colour.t == 0.0;
+    case PIG_INLINE_RGB:
+        return true; /* compact textures have neither */
+    case PIG_CHECKER:
+        return pigment_opaque_at(p->sub[0], depth + 1) && pigment_opaque_at(p->sub[1], depth + 1);
+    case PIG_PATTERN:
+        if (!p->map)
+            return true;
+        for (int i = 0; i < p->map->n; i++) {
+            const MapEntry *e = &p->map->e[i];
+            if (e->pigment ? !pigment_opaque_at(e->pigment, depth + 1)
+                           : e->colour.f != 0.0 || e->colour.t != 0.0)
+                return false;
+        }
+        return true;
+    case PIG_IMAGE:
+        return false;
+    }
+    return false;
+}
+
+bool pigment_opaque(const Pigment *p) { return pigment_opaque_at(p, 0); }
+
+bool texture_opaque(const Texture *t)
+{
+    if (!t)
+        t = &texture_default;
+    return texture_is_rgb(t) || pigment_opaque(t->pigment);
+}

@@ -271,6 +271,19 @@ static inline bool texture_is_rgb(const Texture *t)
 {
     return t->pigment && t->pigment->kind == PIG_INLINE_RGB;
 }
+/* Deepest nesting of pigments (checker in pigment_map in ...) that
+ * pigment_opaque looks into; deeper ones count as not opaque (a slower
+ * render or a refusal, never a wrong picture). */
+#define PIGMENT_OPAQUE_DEPTH 16
+/* Is every colour pigment p (NULL: pigment_default, black) can give free
+ * of filter and transmit?  Maps blend their entries linearly, so entries
+ * of zero filter and transmit give zero everywhere; a pattern without a
+ * map uses its built-in one (render/pattern.c), and those are opaque
+ * (tests/unit/test_pattern checks each).  Image maps may hold either: not
+ * opaque. */
+bool pigment_opaque(const Pigment *p);
+/* Does texture t (NULL: texture_default) let no light through anywhere? */
+bool texture_opaque(const Texture *t);
 /* A texture's finish (never NULL). */
 static inline const Finish *texture_finish(const Texture *t)
 {

@@ -103,6 +103,21 @@ static void test_agate(void)
           "agate_turb 1: x matters");
 }
 
+/* Every built-in map is opaque, as scene.c's pigment_opaque takes them
+ * to be (a pattern without a map is then opaque). */
+static void test_default_maps_opaque(void)
+{
+    for (int k = PAT_GRADIENT; k <= PAT_AGATE; k++) {
+        const BlendMap *m = pattern_default_map((PatternKind)k);
+        int ok = m && m->n > 0;
+        for (int i = 0; ok && i < m->n; i++)
+            ok = !m->e[i].pigment && m->e[i].colour.f == 0.0 && m->e[i].colour.t == 0.0;
+        char what[64];
+        snprintf(what, sizeof what, "pattern kind %d: its built-in map is opaque", k);
+        check(ok, what);
+    }
+}
+
 static void test_maps(void)
 {
     /* The manual's example: red .1, yellow .3, blue .6, green .6, cyan .8. */
@@ -320,6 +335,7 @@ int main(void)
     test_checker();
     test_agate();
     test_maps();
+    test_default_maps_opaque();
     test_noise();
     test_atmos();
     printf("%d checks, %d failures\n", checks, failures);

@@ -204,8 +204,56 @@ static void test_render_same(void)
     pt_scene_free(b);
 }
 
+/* texture_opaque / pigment_opaque (scene.c): what lets light through
+ * anywhere and what cannot. */
+static void test_opaque(void)
+{
+    PtScene *ps = parse(
+        "#version 3.7;\n"
+        "sphere { 0, 1 pigment { rgb 1 } }\n"                                       /* 0 */
+        "sphere { 0, 1 pigment { rgbf <1, 1, 1, 0.5> } }\n"                         /* 1 */
+        "sphere { 0, 1 pigment { checker rgb 1, rgbt <1, 1, 1, 0.2> } }\n"          /* 2 */
+        "sphere { 0, 1 pigment { checker rgb 1, rgb 0 } }\n"                        /* 3 */
+        "sphere { 0, 1 pigment { bozo } }\n"                                        /* 4 */
+        "sphere { 0, 1 pigment { bozo color_map { [0 rgb 1] [1 rgbt 1] } } }\n"     /* 5 */
+        "sphere { 0, 1 pigment { marble pigment_map { [0 rgb 1]\n"
+        "  [1 checker rgb 0, rgbf 1] } } }\n"                                       /* 6 */
+        "sphere { 0, 1 pigment { agate color_map { [0 rgb 1] [1 rgb 0.5] } } }\n"  /* 7 */
+        "sphere { 0, 1 }\n");                                                      /* 8 */
+    if (!ps) {
+        check(0, "opaque scene parses");
+        return;
+    }
+    const int want[] = {1, 0, 0, 1, 1, 0, 0, 1, 1};
+    for (int i = 0; i < 9; i++) {
+        char what[64];
+        snprintf(what, sizeof what, "object %d: opaque %s", i, want[i] ? "yes" : "no");
+        check(texture_opaque(tex(ps, i)) == want[i], what);
+    }
+    pt_scene_free(ps);
+    check(texture_opaque(NULL), "no texture: the default, opaque");
+    check(pigment_opaque(NULL), "no pigment: the default black, opaque");
+    Pigment img = {.kind = PIG_IMAGE};
+    check(!pigment_opaque(&img), "an image map may hold filter or transmit");
+    /* Checkers nested PIGMENT_OPAQUE_DEPTH deep are looked into, deeper
+     * ones count as not opaque. */
+    Pigment solid = {.kind = PIG_SOLID, .colour = {1, 1, 1, 0, 0}};
+    Pigment chain[PIGMENT_OPAQUE_DEPTH + 1];
+    for (int n = PIGMENT_OPAQUE_DEPTH; n <= PIGMENT_OPAQUE_DEPTH + 1; n++) {
+        for (int i = 0; i < n; i++) {
+            chain[i] = (Pigment){.kind = PIG_CHECKER};
+            chain[i].sub[0] = &solid;
+            chain[i].sub[1] = i + 1 < n ? &chain[i + 1] : &solid;
+        }
+        check(pigment_opaque(&chain[0]) == (n <= PIGMENT_OPAQUE_DEPTH),
+              n <= PIGMENT_OPAQUE_DEPTH ? "checkers nested to the depth limit: opaque"
+                                        : "checkers nested beyond the limit: not opaque");
+    }
+}
+
 int main(void)
 {
+    test_opaque();
     test_forms();
     test_sharing();
     test_defaults();
