@@ -167,15 +167,59 @@ static inline int binary_exponent(double v)
     return field ? field - 1023 : ilogb(v);
 }
 
+/* The scale of poly_normalise for c (degree n, c[0] != 0): 2^(E + 1) for E
+ * the binary exponent of the Fujiwara-like bound max |c_i / c_0|^(1/i).
+ * That exponent is max floor(E_i / i), E_i the exponent of |c_i / c_0| (v =
+ * m 2^E with 1 <= m < 2 gives v^(1/i) = m^(1/i) 2^(E/i) and 1 <=
+ * m^(1/i) 2^(E/i - floor(E/i)) < 2), so no root is taken: cbrt, frexp and
+ * ldexp were a fifth of a torus render.  1 when every c_i (i > 0) is zero
+ * or one ratio is not finite.  Inline, so that with a constant n the loop
+ * unrolls and the divisions by i become shifts and multiplications (the
+ * generic loop was 10 % of a torus render). */
+static inline double normalise_scale(const double *c, int n)
+{
+    bool any = false;
+    int eb = 0;
+    for (int i = 1; i <= n; i++) {
+        double v = fabs(c[i] / c[0]);
+        if (!(v > 0.0))
+            continue;
+        if (!isfinite(v))
+            return 1.0;
+        int e = floor_div(binary_exponent(v), i);
+        if (!any || e > eb)
+            eb = e;
+        any = true;
+    }
+    if (!any)
+        return 1.0;
+    int e = eb + 1;
+    if (e >= -1022 && e <= 1023) {
+        uint64_t u = (uint64_t)(e + 1023) << 52;
+        double s;
+        memcpy(&s, &u, sizeof s);
+        return s;
+    }
+    return ldexp(1.0, e);
+}
+
+/* m (monic, degree n) describing q(y) = p(s y) / (c0 s^n), for c[0] != 0
+ * and s = normalise_scale(c, n). */
+static inline void normalise_fill(const double *c, int n, double s, double *m)
+{
+    double sp = 1.0;
+    m[0] = 1.0;
+    for (int i = 1; i <= n; i++) {
+        sp *= s;
+        m[i] = (c[i] / c[0]) / sp;
+    }
+}
+
 /* Lower the degree past zero leading coefficients; copy into m (monic) and
- * rescale: m describes q(y) = p(s y) / (c0 s^n), with s a power of two.
- * Returns the degree (-1: the zero polynomial), *s the scale.
- * The scale is 2^(E + 1) for E the binary exponent of the Fujiwara-like
- * bound max |c_i / c_0|^(1/i).  That exponent is max floor(E_i / i), E_i
- * the exponent of |c_i / c_0| (v = m 2^E with 1 <= m < 2 gives v^(1/i) =
- * m^(1/i) 2^(E/i) and 1 <= m^(1/i) 2^(E/i - floor(E/i)) < 2), so no root
- * is taken: cbrt, frexp and ldexp were a fifth of a torus render. */
-static int poly_normalise(const double *c, int n, double *m, double *s)
+ * rescale: m describes q(y) = p(s y) / (c0 s^n), with s a power of two
+ * (normalise_scale).  Returns the degree (-1: the zero polynomial), *s the
+ * scale.  The usual case, c[0] != 0, is inlined with the constant degree. */
+static int normalise_lowered(const double *c, int n, double *m, double *s)
 {
     int k = 0;
     while (k <= n && c[k] == 0.0)
@@ -184,38 +228,18 @@ static int poly_normalise(const double *c, int n, double *m, double *s)
     *s = 1.0;
     if (deg < 0)
         return -1;
-    const double *cc = c + k;
-    bool any = false, finite = true;
-    int eb = 0;
-    for (int i = 1; i <= deg; i++) {
-        double v = fabs(cc[i] / cc[0]);
-        if (!(v > 0.0))
-            continue;
-        if (!isfinite(v)) {
-            finite = false;
-            break;
-        }
-        int e = floor_div(binary_exponent(v), i);
-        if (!any || e > eb)
-            eb = e;
-        any = true;
-    }
-    if (any && finite) {
-        int e = eb + 1;
-        if (e >= -1022 && e <= 1023) {
-            uint64_t u = (uint64_t)(e + 1023) << 52;
-            memcpy(s, &u, sizeof u);
-        } else {
-            *s = ldexp(1.0, e);
-        }
-    }
-    double sp = 1.0;
-    m[0] = 1.0;
-    for (int i = 1; i <= deg; i++) {
-        sp *= *s;
-        m[i] = (cc[i] / cc[0]) / sp;
-    }
+    *s = normalise_scale(c + k, deg);
+    normalise_fill(c + k, deg, *s, m);
     return deg;
+}
+
+static inline int poly_normalise(const double *c, int n, double *m, double *s)
+{
+    if (c[0] == 0.0)
+        return normalise_lowered(c, n, m, s);
+    *s = normalise_scale(c, n);
+    normalise_fill(c, n, *s, m);
+    return n;
 }
 
 int poly_solve_quadratic(double a, double b, double c, double roots[2])
@@ -296,6 +320,48 @@ int poly_solve_cubic(const double c[4], double roots[3])
     return n;
 }
 
+/* The largest real root of the monic cubic x^3 + c[1] x^2 + c[2] x + c[3]
+ * (Ferrari's resolvent: it has one when q != 0), 0 when rounding left none:
+ * the same value as the last of poly_solve_cubic's sorted roots, without
+ * the work on roots that cannot be the largest.  Of the trigonometric
+ * form's three roots sq cos((th + 2 k pi) / 3) - a/3 (sq < 0, th in
+ * [0, pi]) the one with k = 0 is the least (cos >= 1/2), and it meets the
+ * k = -1 root only at th = pi, where the k = 1 root is 3 sqrt(Q) above
+ * both: the largest polished root is that of k = 1 or k = -1, and both are
+ * polished and compared as before.  Cardano's branch has one root, or two
+ * at a double root. */
+static double resolvent_largest(const double c[4])
+{
+    double m[4], s;
+    poly_normalise(c, 3, m, &s);
+    double a = m[1], b = m[2], cc = m[3], r[2];
+    int n;
+    double Q = (a * a - 3.0 * b) / 9.0;
+    double R = (2.0 * a * a * a - 9.0 * a * b + 27.0 * cc) / 54.0;
+    double R2 = R * R, Q3 = Q * Q * Q;
+    double a3 = a / 3.0;
+    if (R2 < Q3) {
+        double th = acos(R / sqrt(Q3));
+        double sq = -2.0 * sqrt(Q);
+        r[0] = sq * cos((th + 2.0 * M_PI) / 3.0) - a3;
+        r[1] = sq * cos((th - 2.0 * M_PI) / 3.0) - a3;
+        n = 2;
+    } else {
+        double A = -copysign(cbrt(fabs(R) + sqrt(R2 - Q3)), R);
+        double B = A != 0.0 ? Q / A : 0.0;
+        r[0] = A + B - a3;
+        n = 1;
+        if (R2 - Q3 <= CUBIC_DOUBLE_EPS * (R2 + fabs(Q3))) {
+            r[1] = -0.5 * (A + B) - a3;
+            n = 2;
+        }
+    }
+    double top = polish_root(c, 3, r[0] * s);
+    if (n == 2)
+        top = pt_fmax(top, polish_root(c, 3, r[1] * s));
+    return top;
+}
+
 /* Roots of y^2 + b y + c with the near-double-root guard of the file
  * comment (mag: the size of the terms that produced b and c). */
 static int split_quadratic(double b, double c, double mag, double r[2])
@@ -331,9 +397,8 @@ static int quartic_monic(double a, double b, double c, double d, double r[4])
         }
         return n;
     }
-    double rc[4] = {1.0, p, 0.25 * p * p - rr, -0.125 * q * q}, m[3];
-    int nm = poly_solve_cubic(rc, m);
-    double mm = nm > 0 ? m[nm - 1] : 0.0;
+    double rc[4] = {1.0, p, 0.25 * p * p - rr, -0.125 * q * q};
+    double mm = resolvent_largest(rc);
     if (!(mm > 0.0))
         mm = DBL_MIN; /* q != 0 guarantees a positive root; rounding lost it */
     double s2 = sqrt(2.0 * mm);
@@ -407,7 +472,7 @@ static int drop_false_pairs(const double c[5], double *r, int n, double scale)
     sort_roots(r, n);
     for (int i = 0; i + 1 < n; i++) {
         double g = r[i + 1] - r[i];
-        if (!(g <= QUARTIC_PAIR_CHECK * fmax(scale, fabs(r[i]))))
+        if (!(g <= QUARTIC_PAIR_CHECK * pt_fmax(scale, fabs(r[i]))))
             continue;
         double mid = 0.5 * (r[i] + r[i + 1]);
         double fm = poly_eval(c, 4, mid, NULL);
@@ -423,14 +488,13 @@ static int drop_false_pairs(const double c[5], double *r, int n, double scale)
     return n;
 }
 
-/* Ferrari on c (degree 4, c[0] != 0, c[4] != 0): roots polished on c. */
-static int quartic_ferrari(const double c[5], double r[4], double *scale)
+/* Ferrari on c (degree 4, c[0] != 0, c[4] != 0) given m and scale from
+ * poly_normalise(c): roots polished on c. */
+static int quartic_ferrari(const double c[5], const double m[5], double scale, double r[4])
 {
-    double m[5];
-    poly_normalise(c, 4, m, scale);
     int n = quartic_monic(m[1], m[2], m[3], m[4], r);
     for (int i = 0; i < n; i++)
-        r[i] = polish_root(c, 4, r[i] * *scale);
+        r[i] = polish_root(c, 4, r[i] * scale);
     return n;
 }
 
@@ -440,7 +504,7 @@ int poly_quartic_closed(const double c[5], double lo, double hi, double roots[4]
     int deg = poly_normalise(c, 4, m, &s);
     int n = 0;
     if (deg == 4 && c[4] != 0.0) {
-        n = quartic_ferrari(c, r, &s);
+        n = quartic_ferrari(c, m, s, r);
         /* Range guard: the reciprocal quartic's scale sr bounds 1/|x|, so
          * s * sr ~ the ratio of the largest to the smallest root.  Ferrari's
          * small roots come from differences of large terms when that ratio is
@@ -449,8 +513,8 @@ int poly_quartic_closed(const double c[5], double lo, double hi, double roots[4]
         double rm[5], sr;
         poly_normalise(rc, 4, rm, &sr);
         if (s * sr > QUARTIC_RANGE_GUARD) {
-            double rr[4], sr2;
-            int nr = quartic_ferrari(rc, rr, &sr2);
+            double rr[4];
+            int nr = quartic_ferrari(rc, rm, sr, rr);
             /* Keep the candidates of either solve that are roots to within
              * rounding; a reciprocal root already found directly is dropped. */
             int k = 0;
@@ -510,7 +574,7 @@ static void poly_remainder(const SturmPoly *u, const SturmPoly *v, SturmPoly *r)
     for (int k = 0; k + v->n <= u->n; k++) {
         double f = w[k] / v->c[0];
         /* f inherits w[k]'s relative uncertainty mag[k] / |w[k]|. */
-        double grow = w[k] != 0.0 ? fmax(1.0, mag[k] / fabs(w[k])) : 1.0;
+        double grow = w[k] != 0.0 ? pt_fmax(1.0, mag[k] / fabs(w[k])) : 1.0;
         w[k] = 0.0;
         for (int j = 1; j <= v->n; j++) {
             w[k + j] -= f * v->c[j];
@@ -578,7 +642,7 @@ static double rtsafe(const SturmPoly *p, double a, double b, double fa)
         else
             hi = x;
         double xn = d != 0.0 ? x - f / d : x;
-        bool bisect = d == 0.0 || !(xn > fmin(lo, hi) && xn < fmax(lo, hi)) ||
+        bool bisect = d == 0.0 || !(xn > pt_fmin(lo, hi) && xn < pt_fmax(lo, hi)) ||
                       fabs(2.0 * f) > fabs(dx_old * d);
         dx_old = dx;
         if (bisect) {
@@ -587,7 +651,7 @@ static double rtsafe(const SturmPoly *p, double a, double b, double fa)
         } else {
             dx = f / d;
         }
-        if (xn == x || fabs(hi - lo) <= STURM_WIDTH_EPS * fmax(fabs(lo), fabs(hi)))
+        if (xn == x || fabs(hi - lo) <= STURM_WIDTH_EPS * pt_fmax(fabs(lo), fabs(hi)))
             return xn;
         x = xn;
         f = poly_eval(p->c, p->n, x, &d);
@@ -604,7 +668,7 @@ typedef struct SturmCtx {
 
 static bool too_narrow(double a, double b)
 {
-    return b - a <= STURM_WIDTH_EPS * fmax(fabs(a), fabs(b)) || b - a < DBL_MIN;
+    return b - a <= STURM_WIDTH_EPS * pt_fmax(fabs(a), fabs(b)) || b - a < DBL_MIN;
 }
 
 /* One root in (a, b] (va - vb == 1): locate it.  *ok is false when p does
@@ -667,7 +731,7 @@ int poly_sturm_roots(const double *c, int n, double lo, double hi, double *roots
         return 0;
     /* Work in y = x / s; every root satisfies |y| <= 2 (Fujiwara's bound,
      * with s >= the largest |m_i|^(1/i)). */
-    double ylo = fmax(lo / s, -2.5), yhi = fmin(hi / s, 2.5);
+    double ylo = pt_fmax(lo / s, -2.5), yhi = pt_fmin(hi / s, 2.5);
     if (!(ylo <= yhi))
         return 0;
     SturmPoly seq[POLY_MAX_DEGREE + 1];
@@ -746,7 +810,7 @@ static int quartic_monotone_guard(const double c[5], double lo, double hi, doubl
         for (int j = 0; j <= 4; j++)
             M = M * ax + fabs(c[j]);
         double h = fabs(6.0 * c[0] * x[i] * x[i] + 3.0 * c[1] * x[i] + c[2]);
-        double near = 2.0 * sqrt(QUARTIC_RESID_EPS * M / fmax(h, DBL_MIN));
+        double near = 2.0 * sqrt(QUARTIC_RESID_EPS * M / pt_fmax(h, DBL_MIN));
         int cnt = 0, at = -1;
         for (int j = 0; j < k; j++)
             if (fabs(out[j] - x[i]) <= near) {
@@ -774,7 +838,7 @@ int poly_quartic_sturm(const double c[5], double lo, double hi, double roots[4])
         return poly_sturm_roots(c, 4, lo, hi, roots);
     int n = poly_sturm_roots(c, 4, lo, hi, roots);
     /* Every root lies within 2 s (Fujiwara's bound with s >= the bound). */
-    double a = fmax(lo, -2.5 * s), b = fmin(hi, 2.5 * s);
+    double a = pt_fmax(lo, -2.5 * s), b = pt_fmin(hi, 2.5 * s);
     if (!(a <= b))
         return n;
     return quartic_monotone_guard(c, a, b, roots, n);
