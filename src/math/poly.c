@@ -1,5 +1,6 @@
 /* poly.c — math stage: real polynomial roots (quadratic, cubic, quartic in
- * closed form, Sturm sequences for any degree up to POLY_MAX_DEGREE).
+ * closed form, the quartic by derivative isolation, Sturm sequences for any
+ * degree up to POLY_MAX_DEGREE).
  *
  * Methods and their sources:
  *  - quadratic: q = -(b + sign(b) sqrt(D))/2, roots q/a and c/q, so neither
@@ -16,10 +17,19 @@
  *    m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0, and split into two quadratics
  *    y^2 -+ sqrt(2m) y + (p/2 + m +- q/(2 sqrt(2m))) (Abramowitz & Stegun,
  *    Handbook of Mathematical Functions, 3.8.3);
- *  - Sturm: Sturm's theorem (the number of distinct real roots in (a, b] is
- *    V(a) - V(b), V the sign changes of the sequence p, p', -rem, ...),
- *    bisection until each interval isolates one root, then Newton steps
- *    safeguarded by bisection (Numerical Recipes §9.4, "rtsafe").
+ *  - quartic, `sturm`: derivative isolation (G. E. Collins and R. Loos,
+ *    "Polynomial real root isolation by differentiation", SYMSAC 1976):
+ *    p'' is a quadratic, solved in closed form; p' is monotone between its
+ *    roots, so each piece with a sign change holds one root of p'; p is
+ *    monotone between those, so each piece with a sign change holds one
+ *    root of p.  Each root is then located by Newton steps safeguarded by
+ *    bisection (Numerical Recipes §9.4, "rtsafe").  This decides the roots
+ *    exactly as far as the signs of p at the piece ends are right, which is
+ *    where a floating-point Sturm count goes wrong first (see below);
+ *  - Sturm (any degree): Sturm's theorem (the number of distinct real roots
+ *    in (a, b] is V(a) - V(b), V the sign changes of the sequence p, p',
+ *    -rem, ...), bisection until each interval isolates one root, then
+ *    rtsafe.
  *
  * Guards (each where the plain method fails):
  *  - every polynomial is first made monic and rescaled, x = s y with s a
@@ -56,15 +66,15 @@
  *    within rounding (QUARTIC_RESID_EPS): near a double root the floating
  *    sequence can miscount, and the count alone would report a root that
  *    is not there;
- *  - for the quartic the floating-point Sturm count is wrong when roots
- *    cluster more tightly than about sqrt(eps) (the sequence's last members
- *    are then of the size of their own rounding: a thin torus has root
- *    pairs 1e-6 apart), so its roots are checked against the monotone
- *    pieces of p between the roots of p' (one sign change, one root): a
- *    piece whose root the count missed gets it, a second root in one piece
- *    or a root in a piece without a sign change is dropped, and a critical
- *    point where p is zero within rounding is a double root
- *    (quartic_monotone_guard). */
+ *  - the floating-point Sturm count is wrong when roots cluster more
+ *    tightly than about sqrt(eps) (the sequence's last members are then of
+ *    the size of their own rounding: a thin torus has root pairs 1e-6
+ *    apart), which is why the quartic is isolated by its monotone pieces
+ *    instead: a critical point where p is zero within rounding is a double
+ *    root (quartic_isolate), and a root of p'' where p' is zero within
+ *    rounding is kept as a critical point (cubic_isolate).  (Before, the
+ *    quartic's Sturm roots were checked against those pieces, which then
+ *    decided every root anyway: the Sturm sequence was 60 % of the work.) */
 #include "math/poly.h"
 #include "math/vec.h"
 
@@ -630,12 +640,13 @@ static int sturm_changes(const SturmPoly *seq, int ns, double x)
     return changes;
 }
 
-/* Safeguarded Newton-bisection for the root of p in [a, b], p(a) p(b) < 0. */
-static double rtsafe(const SturmPoly *p, double a, double b, double fa)
+/* Safeguarded Newton-bisection for the root of c (degree n) in [a, b],
+ * fa = p(a), p(a) p(b) < 0. */
+static double rtsafe(const double *c, int n, double a, double b, double fa)
 {
     double lo = a, hi = b; /* p(lo) has fa's sign */
     double x = 0.5 * (a + b), dx_old = b - a, dx = dx_old;
-    double d, f = poly_eval(p->c, p->n, x, &d);
+    double d, f = poly_eval(c, n, x, &d);
     for (int it = 0; it < RTSAFE_MAX_ITER && f != 0.0; it++) {
         if ((f < 0.0) == (fa < 0.0))
             lo = x;
@@ -654,7 +665,7 @@ static double rtsafe(const SturmPoly *p, double a, double b, double fa)
         if (xn == x || fabs(hi - lo) <= STURM_WIDTH_EPS * pt_fmax(fabs(lo), fabs(hi)))
             return xn;
         x = xn;
-        f = poly_eval(p->c, p->n, x, &d);
+        f = poly_eval(c, n, x, &d);
     }
     return x;
 }
@@ -682,7 +693,7 @@ static double sturm_refine(const SturmCtx *S, double a, double b, int va, bool *
     if (fb == 0.0)
         return b;
     if ((fa < 0.0) != (fb < 0.0) && fa != 0.0)
-        return rtsafe(p, a, b, fa);
+        return rtsafe(p->c, p->n, a, b, fa);
     /* No sign change: bisect on the count. */
     for (int i = 0; i < STURM_MAX_DEPTH && !too_narrow(a, b); i++) {
         double mid = 0.5 * (a + b);
@@ -750,96 +761,115 @@ int poly_sturm_roots(const double *c, int n, double lo, double hi, double *roots
     return k;
 }
 
-/* The guard of poly_quartic_sturm: between consecutive critical points
- * (roots of p', a cubic) p is monotone, so a piece whose ends differ in sign
- * holds exactly one root.  Make the candidate list agree: add the root of a
- * piece that has none (rtsafe), drop a second candidate in one piece. */
-static int quartic_monotone_guard(const double c[5], double lo, double hi, double *cand, int n)
+/* Roots of the cubic d (c[0] != 0) in (a, b), by derivative isolation: d
+ * is monotone between the roots of d'' (a quadratic, in closed form with
+ * the fma discriminant), so a piece whose ends differ in sign holds exactly
+ * one root (rtsafe).  A root w of d'' where d is zero to within rounding is
+ * a double root of d or a pair of roots closer than the rounding can
+ * separate; it is returned itself (the caller splits there, which is
+ * harmless if the pair is not real).  Returns the count; sorted. */
+static int cubic_isolate(const double d[4], double a, double b, double *out)
 {
-    /* Critical points from both cubic solvers (the closed form loses the
-     * small ones of a wide-range cubic, the floating Sturm count the close
-     * ones): an extra split point keeps every piece monotone. */
-    double dc[4] = {4.0 * c[0], 3.0 * c[1], 2.0 * c[2], c[3]}, crit[6];
-    int nc = poly_solve_cubic(dc, crit);
-    nc += poly_sturm_roots(dc, 3, lo, hi, crit + nc);
-    sort_roots(crit, nc);
-    double x[8];
-    int nx = 0;
-    x[nx++] = lo;
-    for (int i = 0; i < nc; i++)
-        if (crit[i] > lo && crit[i] < hi && crit[i] > x[nx - 1])
-            x[nx++] = crit[i];
-    x[nx++] = hi;
-    SturmPoly p;
-    p.n = 4;
-    for (int i = 0; i <= 4; i++)
-        p.c[i] = c[i];
-    double out[4];
-    int k = 0;
+    double w[2], x[4];
+    int nw = poly_solve_quadratic(3.0 * d[0], 2.0 * d[1], d[2], w);
+    int nx = 0, k = 0;
+    x[nx++] = a;
+    for (int i = 0; i < nw; i++)
+        if (w[i] > x[nx - 1] && w[i] < b)
+            x[nx++] = w[i];
+    x[nx++] = b;
+    double fa = poly_eval(d, 3, a, NULL);
     for (int i = 0; i + 1 < nx; i++) {
-        if (x[i + 1] == x[i])
-            continue;
-        double fa = poly_eval(c, 4, x[i], NULL), fb = poly_eval(c, 4, x[i + 1], NULL);
-        bool change = fa != 0.0 && fb != 0.0 && (fa < 0.0) != (fb < 0.0);
-        if (!change) {
-            /* No simple root here; a double root can only sit at an end
-             * that is a critical point, added below. */
-            continue;
-        }
-        int found = 0;
-        for (int j = 0; j < n && !found; j++) {
-            bool in = cand[j] >= x[i] && (cand[j] < x[i + 1] || (i + 2 == nx && cand[j] <= x[i + 1]));
-            if (in && k < 4) {
-                out[k++] = cand[j];
-                found = 1; /* one root per monotone piece */
-            }
-        }
-        if (!found && k < 4)
-            out[k++] = rtsafe(&p, x[i], x[i + 1], fa);
-    }
-    /* A critical point where p vanishes to within rounding is a double root
-     * (a tangency), reported twice as the closed form does: with no root
-     * found next to it, add it twice; with one (the rounded sign of p there
-     * made one side look like a crossing), add that one again.  "Next to"
-     * is within the distance a perturbation of p by its rounding moves a
-     * double root: 2 sqrt(QUARTIC_RESID_EPS M / |p''/2|). */
-    for (int i = 1; i + 1 < nx && k + 1 <= 4; i++) {
-        if (!is_root(c, 4, x[i]))
-            continue;
-        double M = 0.0, ax = fabs(x[i]);
-        for (int j = 0; j <= 4; j++)
-            M = M * ax + fabs(c[j]);
-        double h = fabs(6.0 * c[0] * x[i] * x[i] + 3.0 * c[1] * x[i] + c[2]);
-        double near = 2.0 * sqrt(QUARTIC_RESID_EPS * M / pt_fmax(h, DBL_MIN));
-        int cnt = 0, at = -1;
-        for (int j = 0; j < k; j++)
-            if (fabs(out[j] - x[i]) <= near) {
-                cnt++;
-                at = j;
-            }
-        if (cnt == 0 && k + 2 <= 4) {
+        double fb = poly_eval(d, 3, x[i + 1], NULL);
+        if (i > 0 && is_root(d, 3, x[i]))
             out[k++] = x[i];
-            out[k++] = x[i];
-        } else if (cnt == 1) {
-            out[k] = out[at];
-            k++;
-        }
+        else if (fa != 0.0 && fb != 0.0 && (fa < 0.0) != (fb < 0.0))
+            out[k++] = rtsafe(d, 3, x[i], x[i + 1], fa);
+        fa = fb;
     }
-    for (int i = 0; i < k; i++)
-        cand[i] = out[i];
-    sort_roots(cand, k);
     return k;
+}
+
+/* The roots of the quartic c (c[0] != 0) in [a, b], a < b, the `max` least
+ * of them (1 <= max <= 4), sorted; returns the count.  Derivative isolation
+ * (G. E. Collins and R. Loos, "Polynomial real root isolation by
+ * differentiation", SYMSAC 1976): between consecutive critical points (the
+ * roots of p', cubic_isolate) p is monotone, so a piece whose ends differ in
+ * sign holds exactly one root, found by rtsafe, and a piece whose ends agree
+ * holds none.  A critical point where p vanishes to within rounding is a
+ * double root (a tangency), reported twice as the closed form does: with no
+ * root found next to it, itself twice; with one (the rounded sign of p there
+ * made one side look like a crossing), that one again.  "Next to" is within
+ * the distance a perturbation of p by its rounding moves a double root:
+ * 2 sqrt(QUARTIC_RESID_EPS M / |p''/2|).  The pieces are taken from a
+ * upwards, so asking for the least root costs one rtsafe when a piece near
+ * a holds it. */
+static int quartic_isolate(const double c[5], double a, double b, int max, double *out)
+{
+    double dc[4] = {4.0 * c[0], 3.0 * c[1], 2.0 * c[2], c[3]}, crit[3];
+    int nc = cubic_isolate(dc, a, b, crit);
+    double x[5];
+    int nx = 0;
+    x[nx++] = a;
+    for (int i = 0; i < nc; i++)
+        if (crit[i] > x[nx - 1] && crit[i] < b)
+            x[nx++] = crit[i];
+    x[nx++] = b;
+    int k = 0;
+    double prev = NAN; /* the root of the piece before, if it had one */
+    double fa = poly_eval(c, 4, a, NULL);
+    for (int i = 0; i + 1 < nx && k < max; i++) {
+        double fb = poly_eval(c, 4, x[i + 1], NULL), r = NAN;
+        if (fa != 0.0 && fb != 0.0 && (fa < 0.0) != (fb < 0.0))
+            r = rtsafe(c, 4, x[i], x[i + 1], fa);
+        if (i > 0 && is_root(c, 4, x[i])) {
+            double M = 0.0, ax = fabs(x[i]);
+            for (int j = 0; j <= 4; j++)
+                M = M * ax + fabs(c[j]);
+            double h = fabs(6.0 * c[0] * x[i] * x[i] + 3.0 * c[1] * x[i] + c[2]);
+            double near = 2.0 * sqrt(QUARTIC_RESID_EPS * M / pt_fmax(h, DBL_MIN));
+            bool np = fabs(prev - x[i]) <= near, nr = fabs(r - x[i]) <= near;
+            if (!np && !nr && k + 2 <= 4) {
+                out[k++] = x[i];
+                out[k++] = x[i];
+            } else if (np != nr && k < 4) {
+                out[k++] = np ? prev : r;
+            }
+        }
+        if (!isnan(r) && k < 4)
+            out[k++] = r;
+        prev = r;
+        fa = fb;
+    }
+    sort_roots(out, k);
+    return k < max ? k : max;
+}
+
+int poly_quartic_first(const double c[5], double lo, double hi, int max, double *roots)
+{
+    double m[5], s;
+    if (max < 1 || !(lo <= hi))
+        return 0;
+    if (poly_normalise(c, 4, m, &s) < 4) {
+        double r[4];
+        int n = poly_sturm_roots(c, 4, lo, hi, r);
+        n = n < max ? n : max;
+        for (int i = 0; i < n; i++)
+            roots[i] = r[i];
+        return n;
+    }
+    /* Every root lies within 2 s (Fujiwara's bound with s >= the bound). */
+    double a = pt_fmax(lo, -2.5 * s), b = pt_fmin(hi, 2.5 * s);
+    if (!(a < b))
+        return 0;
+    double r[4];
+    int n = quartic_isolate(c, a, b, max, r);
+    for (int i = 0; i < n; i++)
+        roots[i] = r[i];
+    return n;
 }
 
 int poly_quartic_sturm(const double c[5], double lo, double hi, double roots[4])
 {
-    double m[5], s;
-    if (poly_normalise(c, 4, m, &s) < 4)
-        return poly_sturm_roots(c, 4, lo, hi, roots);
-    int n = poly_sturm_roots(c, 4, lo, hi, roots);
-    /* Every root lies within 2 s (Fujiwara's bound with s >= the bound). */
-    double a = pt_fmax(lo, -2.5 * s), b = pt_fmin(hi, 2.5 * s);
-    if (!(a <= b))
-        return n;
-    return quartic_monotone_guard(c, a, b, roots, n);
+    return poly_quartic_first(c, lo, hi, 4, roots);
 }

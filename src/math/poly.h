@@ -30,10 +30,17 @@ int poly_solve_cubic(const double c[4], double roots[3]);
  * Near a double root the pair may be lost or reported twice (see poly.c). */
 int poly_quartic_closed(const double c[5], double lo, double hi, double roots[4]);
 
-/* Real roots of the quartic c[0..4] in (lo, hi] by a Sturm sequence,
- * bisection isolation and safeguarded Newton polish.  Sorted, each distinct
- * root once; returns the count. */
+/* Real roots of the quartic c[0..4] in (lo, hi], isolated exactly in
+ * monotone pieces (between the roots of p', themselves isolated between
+ * the roots of p'') and located by safeguarded Newton-bisection: the
+ * `sturm` solver.  Sorted, each simple root once, a double root (a
+ * tangency) twice; returns the count. */
 int poly_quartic_sturm(const double c[5], double lo, double hi, double roots[4]);
+
+/* The same, but only the max (1..4) least roots: the pieces are searched
+ * from lo upwards and the search stops there, so the nearest root of a
+ * ray costs one location when it is all the caller needs. */
+int poly_quartic_first(const double c[5], double lo, double hi, int max, double *roots);
 
 /* The same for any degree n <= POLY_MAX_DEGREE; roots has room for n. */
 int poly_sturm_roots(const double *c, int n, double lo, double hi, double *roots);
