@@ -190,6 +190,7 @@ static inline double normalise_scale(const double *c, int n)
 {
     bool any = false;
     int eb = 0;
+#pragma GCC unroll 8
     for (int i = 1; i <= n; i++) {
         double v = fabs(c[i] / c[0]);
         if (!(v > 0.0))
@@ -520,10 +521,10 @@ int poly_quartic_closed(const double c[5], double lo, double hi, double roots[4]
          * small roots come from differences of large terms when that ratio is
          * big; the reciprocal (roots 1/x) gets them as its large roots. */
         const double rc[5] = {c[4], c[3], c[2], c[1], c[0]};
-        double rm[5], sr;
-        poly_normalise(rc, 4, rm, &sr);
+        double sr = normalise_scale(rc, 4); /* rc[0] = c[4] != 0 */
         if (s * sr > QUARTIC_RANGE_GUARD) {
-            double rr[4];
+            double rm[5], rr[4];
+            normalise_fill(rc, 4, sr, rm);
             int nr = quartic_ferrari(rc, rm, sr, rr);
             /* Keep the candidates of either solve that are roots to within
              * rounding; a reciprocal root already found directly is dropped. */

@@ -42,6 +42,12 @@
  * quartic's conditioning error (1e-13 for a thin torus), which may put it
  * just past the bound.  The wider search costs one bisection at most. */
 #define TORUS_ROOT_SLACK 1.5
+/* The most a root can move in the polish, relative to the root bound
+ * 1 + rho: the solvers' raw roots are good to 1e-13 for a crossing and to
+ * about sqrt(eps) ~ 1e-8 at a grazing double root (bench/solvers.sh).
+ * The ray's interval is widened by this much before roots are sought in
+ * it, so that none is lost whose polished t falls inside. */
+#define TORUS_RAW_ERR 1e-6
 
 /* sqrt(a^2 + b^2) for the normalised coordinates of the intersection code
  * (|X| <= (1 + rho) R scale, so no overflow or underflow that matters):
@@ -80,6 +86,32 @@ static double torus_polish(Vec3 X, Vec3 D, double rho, double u)
     return u;
 }
 
+/* List the roots u[0..nu-1] (ascending) that polish to a t in (tmin,
+ * tmax); with `first`, only the first such (the caller needs no other).
+ * Returns the count listed; *below is set when the last root tried (the
+ * first one, with `first`) polished to t <= tmin. */
+static int torus_list(const Object *o, const double *u, int nu, Vec3 X, Vec3 D, double rho,
+                      double t0, double scale, double tmin, double tmax, bool first, bool *below,
+                      HitList *out)
+{
+    int n = 0;
+    *below = false;
+    for (int i = 0; i < nu; i++) {
+        double t = t0 + torus_polish(X, D, rho, u[i]) * scale;
+        *below = !(t > tmin);
+        if (!(t > tmin && t < tmax)) {
+            if (first && !*below)
+                break; /* past tmax: so is every later root */
+            continue;
+        }
+        Hit h = {.t = t, .obj = o, .face = i};
+        n += hitlist_push(out, h);
+        if (first)
+            break;
+    }
+    return n;
+}
+
 static int torus_intersect(const Object *o, const Ray *r, double tmin, double tmax, HitList *out)
 {
     const Torus *tor = (const Torus *)o;
@@ -94,10 +126,17 @@ static int torus_intersect(const Object *o, const Ray *r, double tmin, double tm
     double XX = v3_dot(X, X);
     if (XX > umax * umax)
         return 0;
+    /* The part of the ray inside the bounding sphere is |u| <= uh (u the
+     * distance along D from X, the ray's point nearest the centre, in units
+     * of R); the ray's own interval maps to [ulo, uhi]. */
+    double uh = sqrt(umax * umax - XX), scale = R / dd; /* u -> t */
+    double pad = TORUS_RAW_ERR * umax;
+    double ulo = (tmin - t0) / scale, uhi = (tmax - t0) / scale;
+    if (uhi < -uh - pad || ulo > uh + pad)
+        return 0;
     /* The tube lies in the slab |y| <= rho: a ray whose part inside the
-     * bounding sphere stays out of it misses (u is the distance along D
-     * from X, the ray's point nearest the centre). */
-    double uh = sqrt(umax * umax - XX), ylim = rho * (1.0 + TORUS_BOUND_EPS);
+     * bounding sphere stays out of it misses. */
+    double ylim = rho * (1.0 + TORUS_BOUND_EPS);
     double ya = X.y - uh * D.y, yb = X.y + uh * D.y;
     if ((ya > ylim && yb > ylim) || (ya < -ylim && yb < -ylim))
         return 0;
@@ -109,17 +148,28 @@ static int torus_intersect(const Object *o, const Ray *r, double tmin, double tm
                    4.0 * f * e - 8.0 * (X.x * D.x + X.z * D.z), g * (g + 4.0 * s)};
     double u[4];
     double ub = umax * TORUS_ROOT_SLACK;
-    int nu = tor->sturm ? poly_quartic_sturm(c, -ub, ub, u) : poly_quartic_closed(c, -ub, ub, u);
-    int n = 0;
-    double scale = R / dd; /* u -> t */
-    for (int i = 0; i < nu; i++) {
-        double t = t0 + torus_polish(X, D, rho, u[i]) * scale;
-        if (!(t > tmin && t < tmax))
-            continue;
-        Hit h = {.t = t, .obj = o, .face = i};
-        n += hitlist_push(out, h);
+    /* A caller that uses only the nearest hit, or a shadow feeler that
+     * stops at this (opaque) object's first one, gets that one alone. */
+    bool first = out->nearest_only || (out->stop_opaque && (o->flags & OBJ_OPAQUE));
+    bool below;
+    if (!tor->sturm) {
+        int nu = poly_quartic_closed(c, -ub, ub, u);
+        return torus_list(o, u, nu, X, D, rho, t0, scale, tmin, tmax, first, &below, out);
     }
-    return n;
+    /* The sturm solver's work grows with the roots in its interval: it is
+     * given the ray's own, widened by the raw roots' error.  The least
+     * root is searched from ulo itself (a feeler leaving this torus then
+     * does not locate the root it starts on); should it still polish to t
+     * <= tmin, every root of the widened interval is taken. */
+    double lo = pt_fmax(-ub, ulo - pad), hi = pt_fmin(ub, uhi + pad);
+    if (first) {
+        int nu = poly_quartic_first(c, pt_fmax(-ub, ulo), hi, 1, u);
+        int n = torus_list(o, u, nu, X, D, rho, t0, scale, tmin, tmax, true, &below, out);
+        if (n > 0 || !below)
+            return n;
+    }
+    int nu = poly_quartic_sturm(c, lo, hi, u);
+    return torus_list(o, u, nu, X, D, rho, t0, scale, tmin, tmax, first, &below, out);
 }
 
 static bool torus_inside(const Object *o, Vec3 p)

@@ -397,6 +397,76 @@ template <class T, class F> static bool drop_close_pairs(std::vector<T> &v, F tv
     return any;
 }
 
+// The one-hit queries (a torus lists only its nearest hit for
+// HitList.nearest_only, and for stop_opaque when it is OBJ_OPAQUE; the
+// other shapes list all): for each exact root k, the ray from between roots
+// k-1 and k (from tband for k = 0) must get root k first, and the ray from
+// past the last root nothing; with tmax between roots k and k+1, root k
+// first again; and from root k-1's own listed t (tmin on a root: the
+// solver may find that root again and must then look past it), root k, or
+// root k-1 again if it now comes out a few ulps past tmin.
+// Counts and |dt|/t go into the same statistics.
+static void check_first(const Object *obj, Ray ray, const std::vector<Root> &want, const std::vector<Hit> &got,
+                        double tband, Stats &st)
+{
+    Object *o = const_cast<Object *>(obj);
+    unsigned flags = o->flags;
+    for (int mode = 0; mode < 2; mode++) {
+        if (mode == 1)
+            o->flags |= OBJ_OPAQUE;
+        for (size_t k = 0; k <= want.size(); k++) {
+            double tmin = k == 0 ? tband : 0.5 * (want[k - 1].t() + (k < want.size() ? want[k].t() : want[k - 1].t()));
+            if (k == want.size() && k > 0)
+                tmin = want[k - 1].t() + std::fabs(want[k - 1].t()) * 1e-6 + 1e-300;
+            double tmax = k + 1 < want.size() ? 0.5 * (want[k].t() + want[k + 1].t()) : INFINITY;
+            for (int lim = 0; lim < 3; lim++) {
+                if (lim == 2) {
+                    if (k == 0 || k == want.size())
+                        continue;
+                    tmin = got[k - 1].t;
+                }
+                Hit buf[16];
+                HitList hl;
+                hitlist_init(&hl, buf, 16);
+                if (mode == 0)
+                    hl.nearest_only = true;
+                else
+                    hl.stop_opaque = true;
+                object_intersect(obj, &ray, tmin, lim == 1 ? tmax : INFINITY, &hl);
+                double best = INFINITY;
+                for (int i = 0; i < hl.n; i++)
+                    best = std::min(best, hl.hits[i].t);
+                bool have = hl.n > 0;
+                hitlist_free(&hl);
+                if (k == want.size()) {
+                    if (have) {
+                        if (getenv("EXACT_DEBUG"))
+                            fprintf(stderr, "%s/%s: first-hit query past the last root got t=%.17g\n", st.prim.c_str(),
+                                    st.fam.c_str(), best);
+                        st.falsehits++;
+                    }
+                    continue;
+                }
+                if (!have) {
+                    if (getenv("EXACT_DEBUG"))
+                        fprintf(stderr, "%s/%s: first-hit query from %.17g lost root %.17g\n", st.prim.c_str(),
+                                st.fam.c_str(), tmin, want[k].t());
+                    st.missed++;
+                    continue;
+                }
+                if (lim == 2 && best < 0.5 * (want[k - 1].t() + want[k].t()))
+                    continue; /* root k-1 again, rounded past tmin */
+                double dt = std::fabs((best - want[k].hi) - want[k].lo) / std::fabs(want[k].t());
+                if (getenv("EXACT_DEBUG") && dt > T_BOUND)
+                    fprintf(stderr, "%s/%s: first-hit query t=%.17g exact=%.17g\n", st.prim.c_str(), st.fam.c_str(),
+                            best, want[k].t());
+                st.max_dt = std::max(st.max_dt, dt);
+            }
+        }
+    }
+    o->flags = flags;
+}
+
 static void check_ray(const Object *obj, Vec3 o, Vec3 d, Ref R, Stats &st)
 {
     st.rays++;
@@ -447,6 +517,8 @@ static void check_ray(const Object *obj, Vec3 o, Vec3 d, Ref R, Stats &st)
         st.max_dt = std::max(st.max_dt, dt);
         st.max_ang = std::max(st.max_ang, ang);
     }
+    if (!strcmp(obj->cls->name, "torus")) /* the one shape with a one-hit mode */
+        check_first(obj, ray, want, got, R.tband, st);
 }
 
 // ---- ray families -----------------------------------------------------------------

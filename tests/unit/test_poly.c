@@ -8,6 +8,7 @@
  * a polynomial whose coefficients are perturbed by eps relative). */
 #include <float.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -262,6 +263,55 @@ static void test_quartic_hard(void)
     CHECK(ok, "sturm degree 6: n=%d", n);
 }
 
+/* poly_quartic_first: the max least roots of poly_quartic_sturm's list over
+ * the same interval, the same values (the pieces are the same; the search
+ * only stops early), on quartics with dyadic roots (simple, a double root,
+ * two pairs) and random intervals, some starting or ending on a root; and
+ * nothing for max < 1 or an empty interval. */
+static void test_quartic_first(void)
+{
+    static const double sets[][4] = {
+        {-1.5, -0.25, 0.5, 2.0}, {0.75, 0.75, -2.0, 3.0}, {-1.0, -1.0, 1.0, 1.0}, {0.125, 0.25, 0.375, 0.5}};
+    int bad = 0, tried = 0;
+    for (int si = 0; si < 4; si++) {
+        double c[5];
+        from_roots(sets[si], 4, 1.0, c);
+        for (int k = 0; k < 400; k++) {
+            double lo = urand(-3.0, 3.0), hi = lo + urand(0.0, 6.0);
+            if (k % 4 == 1)
+                lo = sets[si][k / 4 % 4]; /* an end on a root */
+            if (k % 4 == 2)
+                hi = sets[si][k / 4 % 4];
+            double all[4], first[4];
+            int na = poly_quartic_sturm(c, lo, hi, all);
+            for (int max = 1; max <= 4; max++) {
+                int nf = poly_quartic_first(c, lo, hi, max, first);
+                bool ok = nf == (na < max ? na : max);
+                for (int i = 0; ok && i < nf; i++)
+                    ok = first[i] == all[i];
+                tried++;
+                if (!ok) {
+                    bad++;
+                    if (bad <= 3)
+                        printf("  first: set %d [%.17g, %.17g] max %d: %d of %d roots\n", si, lo, hi, max, nf, na);
+                }
+            }
+        }
+    }
+    CHECK(bad == 0, "poly_quartic_first differs from poly_quartic_sturm in %d of %d queries", bad, tried);
+    double c[5], r[4];
+    from_roots(sets[0], 4, 1.0, c);
+    CHECK(poly_quartic_first(c, -3, 3, 0, r) == 0, "max 0 gives no root");
+    CHECK(poly_quartic_first(c, 1, -1, 2, r) == 0, "an empty interval gives no root");
+    int n = poly_quartic_first(c, -3, 3, 1, r);
+    CHECK(n == 1 && r[0] == -1.5, "least root of (x+1.5)(x+.25)(x-.5)(x-2): n=%d %.17g", n, r[0]);
+    n = poly_quartic_first(c, -1.0, 3, 2, r);
+    CHECK(n == 2 && r[0] == -0.25 && r[1] == 0.5, "two least from -1: n=%d %.17g %.17g", n, r[0], r[1]);
+    from_roots(sets[1], 4, 1.0, c);
+    n = poly_quartic_first(c, 0, 3, 1, r);
+    CHECK(n == 1 && fabs(r[0] - 0.75) < 1e-7, "a double root is the least: n=%d %.17g", n, r[0]);
+}
+
 int main(void)
 {
     test_quadratic();
@@ -269,6 +319,7 @@ int main(void)
     test_quartic_exact();
     test_quartic_random();
     test_quartic_hard();
+    test_quartic_first();
     printf("test_poly: %d checks, %d failed\n", checks, failures);
     return failures ? 1 : 0;
 }
