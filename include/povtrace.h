@@ -106,6 +106,18 @@ typedef struct PtOptions {
      * as POV-Ray does.  Owned by the caller; must outlive parse calls. */
     const PtDeclare *declares;
     int n_declares;
+    /* -UR (Remove_Bounds=off): keep every bounded_by.  By default, as in
+     * POV-Ray, the bounds of simple shapes that would not help are dropped
+     * (scene.h, CsgBoundRule). */
+    int keep_bounds;
+    /* +SU (Split_Unions=on): drop the bounded_by of unions too. */
+    int split_unions;
+    /* Bounding_Threshold (+MBn): the fewest objects and lights for which
+     * POV-Ray builds its bounding tree (0: its built-in default, 1), and
+     * Bounding=off (-MB): never.  povtrace's own tree does not depend on
+     * them; they decide one rule of bounded_by (scene.h, CsgBoundRule). */
+    int bounding_threshold;
+    int bounding_off;
 } PtOptions;
 
 typedef struct PtScene PtScene;   /* opaque: a parsed, ready-to-render scene */

@@ -23,6 +23,10 @@ CSG_SCENES = \
 	scenes/csg_difference.pov \
 	scenes/csg_inverse.pov \
 	scenes/csg_clipped_by.pov \
+	scenes/bounded_by.pov \
+	scenes/bounded_by_kept.pov \
+	scenes/bounded_by_split.pov \
+	scenes/bounded_by_alone.pov \
 	scenes/csg_child_flags.pov \
 	scenes/csg_merge.pov \
 	scenes/csg_nested.pov

@@ -3,6 +3,7 @@
  * Every setter parses and checks its value; nothing here prints or exits. */
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdbool.h>
@@ -24,7 +25,7 @@ typedef enum Key {
     K_OUT_TYPE, K_OUT_ALPHA, K_BITS, K_LIBPATH, K_DISPLAY, K_VERBOSE,
     K_PAUSE, K_QUALITY, K_CLOCK, K_FILE_GAMMA, K_DISPLAY_GAMMA,
     K_START_ROW, K_END_ROW, K_START_COL, K_END_COL, K_OUT_TO_FILE,
-    K_VERSION, K_DECLARE, K_IGNORE_BOOL, K_IGNORE_VALUE
+    K_VERSION, K_DECLARE, K_REMOVE_BOUNDS, K_SPLIT_UNIONS, K_BOUNDING, K_BOUNDING_THRESHOLD, K_IGNORE_BOOL, K_IGNORE_VALUE
 } Key;
 
 /* Language versions +MV / Version= accepts (POV-Ray's own range). */
@@ -94,12 +95,13 @@ static const struct {
     {"Palette", K_IGNORE_VALUE},
     {"Compression", K_IGNORE_VALUE},
     {"Dither", K_IGNORE_BOOL},
-    {"Bounding", K_IGNORE_BOOL},
+    {"Bounding", K_BOUNDING},
+    {"Bounding_Threshold", K_BOUNDING_THRESHOLD},
     {"Bounding_Threshold", K_IGNORE_VALUE},
     {"Light_Buffer", K_IGNORE_BOOL},
     {"Vista_Buffer", K_IGNORE_BOOL},
-    {"Remove_Bounds", K_IGNORE_BOOL},
-    {"Split_Unions", K_IGNORE_BOOL},
+    {"Remove_Bounds", K_REMOVE_BOUNDS},
+    {"Split_Unions", K_SPLIT_UNIONS},
     {"Continue_Trace", K_IGNORE_BOOL},
     {"Create_Histogram", K_IGNORE_BOOL},
 };
@@ -114,13 +116,13 @@ static const struct {
     {"AM", K_AA_METHOD}, {"AG", K_AA_GAMMA}, {"A", K_AA},
     {"R", K_AA_DEPTH}, {"J", K_JITTER},     {"I", K_INPUT},
     {"O", K_OUTPUT},   {"F", K_OUT_TYPE},   {"UA", K_OUT_ALPHA},
-    {"UL", K_IGNORE_BOOL}, {"UV", K_IGNORE_BOOL}, {"UR", K_IGNORE_BOOL},
+    {"UL", K_IGNORE_BOOL}, {"UV", K_IGNORE_BOOL}, {"UR", K_REMOVE_BOUNDS},
     {"UO", K_IGNORE_BOOL}, {"UD", K_IGNORE_BOOL},
     {"L", K_LIBPATH},  {"D", K_DISPLAY},    {"V", K_VERBOSE},
     {"P", K_PAUSE},    {"X", K_IGNORE_VALUE}, {"Q", K_QUALITY},
     {"K", K_CLOCK},    {"SR", K_START_ROW}, {"ER", K_END_ROW},
-    {"SC", K_START_COL}, {"EC", K_END_COL}, {"SP", K_IGNORE_VALUE},
-    {"EP", K_IGNORE_VALUE}, {"MB", K_IGNORE_VALUE},
+    {"SC", K_START_COL}, {"EC", K_END_COL}, {"SP", K_IGNORE_VALUE}, {"SU", K_SPLIT_UNIONS},
+    {"EP", K_IGNORE_VALUE}, {"MB", K_BOUNDING_THRESHOLD},
     {"C", K_IGNORE_BOOL}, {"B", K_IGNORE_VALUE},
 };
 
@@ -480,6 +482,30 @@ static int apply(CliOptions *o, Key key, int sign, const char *value,
     case K_PAUSE:
         BOOL_ONLY();
         o->pause_when_done = b;
+        return 0;
+    case K_REMOVE_BOUNDS:
+        BOOL_ONLY();
+        p->keep_bounds = !b;
+        return 0;
+    case K_SPLIT_UNIONS:
+        BOOL_ONLY();
+        p->split_unions = b;
+        return 0;
+    case K_BOUNDING:
+        BOOL_ONLY();
+        p->bounding_off = !b;
+        return 0;
+    case K_BOUNDING_THRESHOLD:
+        /* +MBn / -MBn set the threshold and turn bounding on / off; a bare
+         * +MB only turns it on. */
+        if (is_switch)
+            p->bounding_off = !b;
+        if (!is_switch || *value) {
+            NEED();
+            if (!parse_int(value, 0, INT_MAX, &i))
+                BAD();
+            p->bounding_threshold = (int)i;
+        }
         return 0;
     case K_START_ROW:
     case K_END_ROW:

@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "lang/lang.h"
+#include "lang/shapes.h"
 #include "scene/ptscene.h"
 #include "util/alloc.h"
 
@@ -86,8 +87,13 @@ static int parse(const char *name, const char *text, size_t len, const PtOptions
     lang_stream_push(P, f);
     lang_advance(P);
     item_parse_scene(P);
-    for (int i = 0; i < s->n_objects; i++)
+    int threshold = opt && opt->bounding_threshold > 0 ? opt->bounding_threshold
+                                                       : LANG_BOUNDING_THRESHOLD;
+    bool few = (opt && opt->bounding_off) || s->n_objects + s->n_lights < threshold;
+    for (int i = 0; i < s->n_objects; i++) {
+        shape_settle_bounds(s->objects[i], few);
         object_prepare(s->objects[i]);
+    }
     double rules_version = s->globals.version;
     if (!P->version_set && !(opt && opt->language_version > 0))
         rules_version = LANG_UNVERSIONED_VERSION;

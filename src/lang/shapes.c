@@ -220,6 +220,34 @@ static const Csg *find_node(Object *o, CsgKind k)
     return NULL;
 }
 
+/* What POV-Ray 3.7 does with a bounded_by on `core` under the options
+ * (CsgBoundRule in scene.h; Remove_Bounds, -UR and Split_Unions, +SU). */
+static CsgBoundRule bound_rule(const Parser *P, const Object *core)
+{
+    if (P->opt && P->opt->keep_bounds)
+        return CSG_BOUND_KEEP;
+    if (core->cls->csg)
+        return ((const Csg *)core)->kind == CSG_UNION && P->opt && P->opt->split_unions
+                   ? CSG_BOUND_DROP
+                   : CSG_BOUND_KEEP;
+    if (is_kind(core, &quadric_class))
+        return CSG_BOUND_KEEP;
+    if (is_kind(core, &sphere_class) || is_kind(core, &box_class) || is_kind(core, &plane_class) ||
+        is_kind(core, &triangle_class) || is_kind(core, &smooth_triangle_class))
+        return CSG_BOUND_VOLUME_SIMPLE;
+    return CSG_BOUND_VOLUME;
+}
+
+void shape_settle_bounds(Object *o, bool few)
+{
+    while (is_node(o, CSG_CLIP) || is_node(o, CSG_BOUND)) {
+        Csg *c = (Csg *)o;
+        if (c->kind == CSG_BOUND && c->bound_rule == CSG_BOUND_VOLUME_SIMPLE)
+            c->bound_rule = few ? CSG_BOUND_DROP : CSG_BOUND_VOLUME;
+        o = c->children[0];
+    }
+}
+
 /* clipped_by '{' ( OBJECTS | bounded_by ) '}'  and
  * bounded_by '{' ( OBJECTS | clipped_by ) '}' */
 static void parse_wrapper(Parser *P, Object **op, CsgKind k)
@@ -247,6 +275,8 @@ static void parse_wrapper(Parser *P, Object **op, CsgKind k)
     }
     lang_expect_close(P, '}', what, &open);
     Object *node = checked(P, csg_new(&P->scene->arena, k, l.v, l.n));
+    if (k == CSG_BOUND)
+        ((Csg *)node)->bound_rule = (unsigned char)bound_rule(P, shape_texture_target(*op));
     /* The render flags are read on the outermost object. */
     node->flags = (*op)->flags & ~(unsigned)OBJ_INVERSE;
     *op = node;

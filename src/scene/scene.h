@@ -402,6 +402,25 @@ typedef enum CsgKind {
      * bounded_by objects (a ray missing one of them skips the object). */
     CSG_CLIP, CSG_BOUND
 } CsgKind;
+
+/* What becomes of a bounded_by (a CSG_BOUND node): POV-Ray 3.7's
+ * Remove_Bounds and Split_Unions, measured (scenes/bounded_by*.pov).  With
+ * Remove_Bounds on (its default), the bounds of intersection, difference,
+ * merge and quadric are kept, and those of a union unless Split_Unions is
+ * on; on other shapes they are dropped when the object's world box holds
+ * no more volume than the bounds' box (a cylinder of box volume 5.12 loses
+ * a bounding box of volume 6, one of 6.48 keeps it).  In a scene of fewer
+ * objects and lights than Bounding_Threshold (below which POV-Ray builds
+ * no bounding tree; 1 unless set, and Debian's povray.ini sets 3) or with
+ * Bounding=off, a top-level sphere, box, triangle, smooth_triangle or
+ * plane loses its bounds whatever their size.  With Remove_Bounds off
+ * every bound is kept. */
+typedef enum CsgBoundRule {
+    CSG_BOUND_KEEP,          /* a ray missing a bounding object skips the object */
+    CSG_BOUND_DROP,          /* the node only passes rays to children[0] */
+    CSG_BOUND_VOLUME,        /* decided by object_prepare() from the world boxes */
+    CSG_BOUND_VOLUME_SIMPLE  /* the same, on one of the five shapes above */
+} CsgBoundRule;
 typedef struct Csg {
     Object base;
     CsgKind kind;
@@ -409,6 +428,10 @@ typedef struct Csg {
     BBox *boxes; /* children's world boxes (n of them), filled by object_prepare() */
     int n;
     BBox bound; /* the node's world box, filled by object_prepare() */
+    /* CSG_BOUND only: the parser's rule, and whether object_prepare()
+     * dropped the bounds (then the node is a plain wrapper). */
+    unsigned char bound_rule; /* CsgBoundRule */
+    bool bound_dropped;
 } Csg;
 
 Object *sphere_new(Arena *a, Vec3 centre, double radius);

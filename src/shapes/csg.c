@@ -197,7 +197,7 @@ static int csg_intersect(const Object *o, const Ray *r, double tmin, double tmax
     int n0 = out->n;
     /* Only children[0] carries surface in the modifier nodes. */
     int last = (c->kind == CSG_CLIP || c->kind == CSG_BOUND) ? 1 : c->n;
-    if (c->kind == CSG_BOUND && !ray_in_bounds(c, r, tmin, tmax))
+    if (c->kind == CSG_BOUND && !c->bound_dropped && !ray_in_bounds(c, r, tmin, tmax))
         return 0;
     RayBox sr = raybox_pre(r->o, r->d);
     /* A union or merge leaves out the children hidden from this kind of
@@ -306,6 +306,31 @@ static Vec3 csg_normal(const Object *o, Vec3 p, const Hit *h)
  *    those and narrowed by csg_region_box(), goes into c->bound. */
 static BBox csg_children_box(const Csg *c);
 
+/* Volume of box b (infinite if unbounded; 0 if empty). */
+static double box_volume(const BBox *b)
+{
+    if (bbox_is_infinite(b))
+        return INFINITY;
+    Vec3 d = v3_sub(b->hi, b->lo);
+    if (d.x < 0.0 || d.y < 0.0 || d.z < 0.0)
+        return 0.0;
+    return d.x * d.y * d.z;
+}
+
+/* CSG_BOUND_VOLUME: do the bounds help, their boxes' overlap holding less
+ * volume than the object's box (POV-Ray 3.7 measured: a cylinder of radius
+ * 0.8 from -y to y, box volume 5.12, loses a box of volume 6 as bound, one
+ * of radius 0.9, 6.48, keeps it)?  c->boxes must be filled. */
+static bool bounds_help(const Csg *c)
+{
+    if (c->n < 2)
+        return false;
+    BBox b = c->boxes[1];
+    for (int i = 2; i < c->n; i++)
+        b = box_meet(b, c->boxes[i]);
+    return box_volume(&b) < box_volume(&c->boxes[0]);
+}
+
 static void csg_prepare(Object *o)
 {
     Csg *c = (Csg *)o;
@@ -318,6 +343,11 @@ static void csg_prepare(Object *o)
         object_prepare(ch);
         c->boxes[i] = object_world_box(ch);
     }
+    if (c->kind == CSG_BOUND)
+        c->bound_dropped = c->bound_rule == CSG_BOUND_DROP ||
+                           ((c->bound_rule == CSG_BOUND_VOLUME ||
+                             c->bound_rule == CSG_BOUND_VOLUME_SIMPLE) &&
+                            !bounds_help(c));
     c->bound = csg_region_box(c, csg_children_box(c));
 }
 
@@ -362,9 +392,17 @@ static BBox csg_children_box(const Csg *c)
         }
         break;
     case CSG_CLIP:
-    case CSG_BOUND:
         for (int i = 1; i < c->n; i++)
             b = box_meet(b, region_box(c, i));
+        break;
+    case CSG_BOUND:
+        /* Every hit lies on children[0], in its box, wherever the ray met
+         * the bounds: its box is the node's when finite (a smaller one
+         * would lose hits POV-Ray shows).  An infinite object (a quadric)
+         * is boxed by its bounds instead, which the ray must meet. */
+        if (bbox_is_infinite(&b) && !c->bound_dropped)
+            for (int i = 1; i < c->n; i++)
+                b = box_meet(b, region_box(c, i));
         break;
     }
     /* An empty meet stays a valid (degenerate) box that no ray meets. */

@@ -253,6 +253,32 @@ static void test_ini_and_long(void)
     CHECK(cli_apply_switch(&o, "+H0.5", err, sizeof err) == 1 &&
               strcmp(err, "bad value '0.5' for +H0.5") == 0,
           "+H0.5 (0 rows): '%s'", err);
+    /* Remove_Bounds (+UR, default on) and Split_Unions (+SU, default off). */
+    CHECK(o.pt.keep_bounds == 0 && o.pt.split_unions == 0, "bounds defaults");
+    CHECK(cli_apply_switch(&o, "-UR", err, sizeof err) == 0 && o.pt.keep_bounds == 1 &&
+              cli_apply_switch(&o, "+UR", err, sizeof err) == 0 && o.pt.keep_bounds == 0 &&
+              cli_apply_switch(&o, "+SU", err, sizeof err) == 0 && o.pt.split_unions == 1,
+          "-UR +UR +SU: %s", err);
+    CHECK(cli_parse_ini_text(&o, "Remove_Bounds=off\nSplit_Unions=false\n", "b.ini", err,
+                             sizeof err) == 0 &&
+              o.pt.keep_bounds == 1 && o.pt.split_unions == 0,
+          "Remove_Bounds=off Split_Unions=false: %s", err);
+    CHECK(o.pt.bounding_threshold == 0 && o.pt.bounding_off == 0 &&
+              cli_apply_switch(&o, "+MB3", err, sizeof err) == 0 && o.pt.bounding_threshold == 3 &&
+              cli_apply_switch(&o, "-MB", err, sizeof err) == 0 && o.pt.bounding_off == 1 &&
+              o.pt.bounding_threshold == 3 && cli_apply_switch(&o, "+MB", err, sizeof err) == 0 &&
+              o.pt.bounding_off == 0,
+          "+MB3 -MB +MB: %s", err);
+    CHECK(cli_parse_ini_text(&o, "Bounding=off\nBounding_Threshold=5\n", "b.ini", err,
+                             sizeof err) == 0 &&
+              o.pt.bounding_off == 1 && o.pt.bounding_threshold == 5,
+          "Bounding=off Bounding_Threshold=5: %s", err);
+    CHECK(cli_apply_switch(&o, "+MBx", err, sizeof err) == 1 &&
+              strcmp(err, "bad value 'x' for +MBx") == 0,
+          "+MBx: '%s'", err);
+    CHECK(cli_parse_ini_text(&o, "Remove_Bounds=maybe\n", "b.ini", err, sizeof err) == 1 &&
+              strcmp(err, "b.ini:1: bad value 'maybe' for Remove_Bounds") == 0,
+          "Remove_Bounds=maybe: '%s'", err);
     CHECK(cli_apply_switch(&o, "+MV9", err, sizeof err) == 1 &&
               strcmp(err, "bad value '9' for +MV9") == 0,
           "+MV9: '%s'", err);

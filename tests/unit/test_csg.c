@@ -213,6 +213,47 @@ static void test_nearest_only(Arena *ar)
     check(agree == 20000 && cases > 2000, msg);
 }
 
+/* bounded_by's rules (CsgBoundRule), along the ray from (-5, 0, 0) in +x:
+ * it meets A at t = 3.5 and 5.5, the box far_box (x in [2, 3], volume 1,
+ * less than A's box of 8) beyond A at t = 7, and misses miss_box (the same
+ * box raised by 2). */
+static void test_bound_rules(Arena *ar)
+{
+    Object *A = sphere_new(ar, v3(-0.5, 0, 0), 1);
+    Object *far_box = box_new(ar, v3(2, -0.5, -0.5), v3(3, 0.5, 0.5));
+    Object *miss_box = box_new(ar, v3(2, 1.5, -0.5), v3(3, 2.5, 0.5)); /* off the ray */
+    Object *big_box = box_new(ar, v3(-10, -10, -10), v3(10, 10, 10));
+    struct {
+        Object *bound;
+        CsgBoundRule rule;
+        int want;         /* hits along the axis */
+        bool dropped;     /* after object_prepare */
+        const char *what;
+    } cases[] = {
+        {far_box, CSG_BOUND_KEEP, 2, false, "kept bound the ray meets: A's two hits"},
+        {miss_box, CSG_BOUND_KEEP, 0, false, "kept bound the ray misses: no hit"},
+        {miss_box, CSG_BOUND_DROP, 2, true, "dropped bound: A's hits whatever it is"},
+        {miss_box, CSG_BOUND_VOLUME, 0, false, "volume rule, bound box 1 < 8: kept"},
+        {miss_box, CSG_BOUND_VOLUME_SIMPLE, 0, false, "volume rule (simple shape) as the other"},
+        {big_box, CSG_BOUND_VOLUME, 2, true, "volume rule, bound box 8000 >= 8: dropped"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        Csg *c = (Csg *)csg2(ar, CSG_BOUND, A, cases[i].bound);
+        c->bound_rule = (unsigned char)cases[i].rule;
+        object_prepare(&c->base);
+        Hit h[16];
+        int k = hits(&c->base, v3(-5, 0, 0), v3(1, 0, 0), 0, 1e30, h);
+        check(k == cases[i].want && c->bound_dropped == cases[i].dropped, cases[i].what);
+    }
+    /* A kept bound's node box is the object's (hits lie on it wherever the
+     * ray met the bound), not the overlap of the two boxes (empty here). */
+    Csg *c = (Csg *)csg2(ar, CSG_BOUND, A, far_box);
+    object_prepare(&c->base);
+    BBox b = object_world_box(&c->base);
+    check(b.lo.x == -1.5 && b.hi.x == 0.5 && b.lo.y == -1 && b.hi.z == 1,
+          "kept bound: the node's box is the object's");
+}
+
 int main(void)
 {
     Arena ar;
@@ -221,6 +262,7 @@ int main(void)
     test_hidden_children(&ar);
     test_stop_opaque(&ar);
     test_nearest_only(&ar);
+    test_bound_rules(&ar);
 
     /* union: all four surfaces. */
     Object *u = csg2(&ar, CSG_UNION, A, B);
