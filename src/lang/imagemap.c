@@ -1,12 +1,13 @@
 /* imagemap.c — lang stage: the image_map block of a pigment.  Reads the
- * image (src/image: PNG, PPM, PGM), decodes its gamma and applies the
+ * image (src/image: PNG, PPM, PGM, TGA, GIF and HDR built in, JPEG, TIFF
+ * and EXR through the OpenImageIO module), decodes its gamma and applies the
  * filter and transmit modifiers once, so that the renderer only looks
  * pixels up (src/render/imagemap.c).
  *
  * IMAGE_MAP  = 'image_map' '{' [ BITMAP_TYPE ] STRING
  *              { 'gamma' ( F | 'srgb' ) | 'premultiplied' BOOL } { IMAGE_MOD } '}'
- * BITMAP_TYPE = 'png' | 'ppm' | 'pgm' | 'sys' | ('gif' | 'tga' | 'jpeg' | 'tiff' | 'exr' |
- *              'hdr' | 'iff': "not supported yet")
+ * BITMAP_TYPE = 'png' | 'ppm' | 'pgm' | 'sys' | 'gif' | 'tga' | 'jpeg' | 'tiff' | 'exr' |
+ *              'hdr' | ('iff': "not supported yet")
  * IMAGE_MOD  = 'map_type' F | 'once' | 'interpolate' F
  *            | ( 'filter' | 'transmit' ) ( 'all' F | F [','] F )
  *
@@ -136,10 +137,14 @@ static ImageMap *load(Parser *P, const Token *at, const char *name, const char *
         rc = imread_ppm(path, &im, msg, sizeof msg);
     else if (type == TOK_PNG || type == TOK_SYS)
         rc = imread_png(path, &im, msg, sizeof msg);
+    else if (type == TOK_TGA)
+        rc = imread_tga(path, &im, msg, sizeof msg);
+    else if (type == TOK_GIF)
+        rc = imread_gif(path, &im, msg, sizeof msg);
+    else if (type == TOK_HDR)
+        rc = imread_hdr(path, &im, msg, sizeof msg);
     else
         rc = imread_oiio(path, &im, msg, sizeof msg);
-    if (rc == 0 && type == TOK_HDR)
-        imread_rgbe_centre(&im);
     if (rc) {
         if (!strcmp(msg, "cannot open"))
             lang_error_at(P, at, PT_ERR_PARSE, "cannot open image '%s'", name);
