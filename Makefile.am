@@ -28,7 +28,7 @@ TEST_TIMEOUT = timeout -k 10 600
 LOG_COMPILER = $(TEST_TIMEOUT)
 
 # Libraries every program linking libpovtrace needs.
-PT_LIBS = libpovtrace.a $(PNG_LIBS) $(PTHREAD_LIBS) -ldl -lm
+PT_LIBS = libpovtrace.a $(PNG_LIBS) $(JPEG_LIBS) $(PTHREAD_LIBS) -ldl -lm
 
 include $(srcdir)/src/util/local.mk
 include $(srcdir)/src/math/local.mk

@@ -30,6 +30,22 @@ PKG_CHECK_MODULES([PNG], [libpng])
 PKG_CHECK_MODULES([OIIO], [OpenImageIO], [have_oiio=yes], [have_oiio=no])
 AM_CONDITIONAL([HAVE_OIIO], [test "x$have_oiio" = xyes])
 
+# libjpeg (Debian libjpeg62-turbo-dev, the library OpenImageIO itself
+# decodes JPEG with): optional; with it JPEG image_maps are decoded in the
+# library, without it through the OpenImageIO module.  Linking it costs
+# ~0.1 M instructions and ~0.1 MB at each start (doc/speed.md).
+AC_ARG_WITH([libjpeg], [AS_HELP_STRING([--without-libjpeg],
+    [read JPEG image_maps through the OpenImageIO module only])], [], [with_libjpeg=check])
+have_jpeg=no
+AS_IF([test "x$with_libjpeg" != xno],
+    [AC_CHECK_HEADER([jpeglib.h],
+        [AC_CHECK_LIB([jpeg], [jpeg_read_header], [have_jpeg=yes])])])
+AS_IF([test "x$have_jpeg" = xyes],
+    [AC_DEFINE([PT_HAVE_LIBJPEG], [1], [JPEG image_maps through libjpeg])
+     AC_SUBST([JPEG_LIBS], [-ljpeg])],
+    [AS_IF([test "x$with_libjpeg" = xyes], [AC_MSG_ERROR([libjpeg not found])])
+     AC_SUBST([JPEG_LIBS], [])])
+
 # CGAL (header-only in Debian 12) with GMP/MPFR: tests only.
 AC_LANG_PUSH([C++])
 AC_CHECK_HEADER([CGAL/Exact_predicates_exact_constructions_kernel.h], [have_cgal=yes], [have_cgal=no])
@@ -38,4 +54,4 @@ AM_CONDITIONAL([HAVE_CGAL], [test "x$have_cgal" = xyes])
 
 AC_CONFIG_FILES([Makefile])
 AC_OUTPUT
-echo "povtrace: OpenImageIO module: $have_oiio; CGAL exact checks: $have_cgal"
+echo "povtrace: OpenImageIO module: $have_oiio; libjpeg: $have_jpeg; CGAL exact checks: $have_cgal"

@@ -3,9 +3,12 @@
 # benchmark, if any is missing.  Run as root (or with sudo available).
 set -e
 # povray and its includes make the reference renders; povray-examples holds
-# the teapot sample that tests/patch_teapot.sh renders in place.
+# the teapot sample that tests/patch_teapot.sh renders in place;
+# libjpeg62-turbo-dev lets povtrace read JPEG image_maps without the
+# OpenImageIO module (optional to configure); netpbm remakes the image
+# corpus of tests/imgfmt (make-corpus.sh, not run by the tests).
 PKGS="gcc g++ make autoconf automake pkg-config libc6-dev
-libpng-dev libopenimageio-dev openimageio-tools
+libpng-dev libjpeg62-turbo-dev libopenimageio-dev openimageio-tools netpbm
 libcgal-dev libgmp-dev libmpfr-dev
 povray povray-includes povray-examples"
 missing=""

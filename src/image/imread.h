@@ -50,6 +50,13 @@ int imread_hdr(const char *path, Imread *out, char *msg, size_t n);
 int imread_tga_bytes(const unsigned char *d, size_t len, Imread *out, char *msg, size_t n);
 int imread_gif_bytes(const unsigned char *d, size_t len, Imread *out, char *msg, size_t n);
 int imread_hdr_bytes(const unsigned char *d, size_t len, Imread *out, char *msg, size_t n);
+/* A reader's answer for a file it leaves to the OpenImageIO module. */
+#define IMREAD_DEFER (-2)
+/* JPEG through libjpeg (read_jpeg.c), only when configure found it
+ * (PT_HAVE_LIBJPEG): RGB, grey widened to RGB; IMREAD_DEFER for CMYK and
+ * YCCK files. */
+int imread_jpeg(const char *path, Imread *out, char *msg, size_t n);
+int imread_jpeg_bytes(const unsigned char *d, size_t len, Imread *out, char *msg, size_t n);
 /* Any other format OpenImageIO reads (JPEG, TIFF, OpenEXR, ...), through
  * the module (read_oiio.c): samples as stored, float files as they are;
  * gamma IMREAD_GAMMA_NONE (the caller knows the format's default).  No

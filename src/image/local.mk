@@ -1,11 +1,13 @@
 # image module: PNG (libpng) and PPM in the library, and for image_map input
-# TGA, GIF and Radiance HDR too; every other format in the OpenImageIO
-# module povtrace_oiio.so, dlopen()ed on demand.
+# TGA, GIF and Radiance HDR too, and JPEG through libjpeg when configure
+# finds it; every other format in the OpenImageIO module povtrace_oiio.so,
+# dlopen()ed on demand.
 libpovtrace_a_SOURCES += src/image/image.h src/image/encode.c \
 	src/image/png.c src/image/ppm.c src/image/write.c src/image/oiio.c \
 	src/image/oiio_module.h src/image/render_to_file.c \
 	src/image/imread.h src/image/read_png.c src/image/read_ppm.c src/image/read_oiio.c \
-	src/image/read_file.c src/image/read_tga.c src/image/read_gif.c src/image/read_hdr.c
+	src/image/read_file.c src/image/read_tga.c src/image/read_gif.c src/image/read_hdr.c \
+	src/image/read_jpeg.c
 EXTRA_DIST += src/image/oiio_module.cpp
 
 if HAVE_OIIO

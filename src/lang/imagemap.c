@@ -1,6 +1,7 @@
 /* imagemap.c — lang stage: the image_map block of a pigment.  Reads the
- * image (src/image: PNG, PPM, PGM, TGA, GIF and HDR built in, JPEG, TIFF
- * and EXR through the OpenImageIO module), decodes its gamma and applies the
+ * image (src/image: PNG, PPM, PGM, TGA, GIF and HDR built in, JPEG through
+ * libjpeg when configure found it, TIFF, EXR and CMYK JPEG through the
+ * OpenImageIO module), decodes its gamma and applies the
  * filter and transmit modifiers once, so that the renderer only looks
  * pixels up (src/render/imagemap.c).
  *
@@ -143,7 +144,13 @@ static ImageMap *load(Parser *P, const Token *at, const char *name, const char *
         rc = imread_gif(path, &im, msg, sizeof msg);
     else if (type == TOK_HDR)
         rc = imread_hdr(path, &im, msg, sizeof msg);
+#ifdef PT_HAVE_LIBJPEG
+    else if (type == TOK_JPEG)
+        rc = imread_jpeg(path, &im, msg, sizeof msg);
+#endif
     else
+        rc = IMREAD_DEFER;
+    if (rc == IMREAD_DEFER)
         rc = imread_oiio(path, &im, msg, sizeof msg);
     if (rc) {
         if (!strcmp(msg, "cannot open"))

@@ -1,7 +1,7 @@
 #!/bin/sh
 # make-corpus.sh — test data stage: remakes the small image files in
 # tests/imgfmt/corpus/ that test_imgfmt decodes with the built-in TGA,
-# GIF and Radiance HDR readers (and, when the OpenImageIO module is
+# GIF, Radiance HDR and JPEG readers (and, when the OpenImageIO module is
 # built, compares with its decode).  Run from anywhere; needs netpbm
 # (Debian package netpbm), OpenImageIO's oiiotool and python3.  The
 # files are committed: the test does not run this.
@@ -52,6 +52,13 @@ ppmtotga -mono -norle "$tmp/card.pgm" >"$out/card_raw_grey.tga"
 ppmtotga -rgb "$tmp/noise.ppm" >"$out/noise_rle24.tga"
 oiiotool "$card" -o "$out/card_oiio.tga"
 oiiotool "$tmp/noise.ppm" --compression rle -o "$out/noise_oiio_rle.tga"
+
+# JPEG (read through libjpeg when povtrace is built with it): baseline
+# 4:2:0 as the scene's file, grey, 4:4:4, progressive.
+oiiotool "$card" -o "$out/card.jpg"
+oiiotool "$tmp/card.pgm" -o "$out/card_grey.jpg"
+oiiotool "$tmp/noise.ppm" --attrib jpeg:subsampling 4:4:4 --attrib Compression jpeg:90 -o "$out/noise444.jpg"
+oiiotool "$tmp/noise.ppm" --attrib jpeg:progressive 1 -o "$out/noise_progressive.jpg"
 
 # Radiance HDR: OpenImageIO writes new-style run-length scanlines (8 to
 # 32767 pixels wide); flat and old-style files are written by hand.

@@ -1,5 +1,6 @@
 /* test_imgfmt.c — unit tests of the built-in image_map decoders
- * (src/image/read_tga.c, read_gif.c, read_hdr.c): tiny files written
+ * (src/image/read_tga.c, read_gif.c, read_hdr.c, and read_jpeg.c when
+ * built with libjpeg): tiny files written
  * here with values worked out by hand from the conventions measured on
  * POV-Ray 3.7 (see each reader's head comment); the exact error messages
  * for truncated, corrupt and unsupported files; every file of
@@ -463,7 +464,7 @@ static void test_hdr(void)
 static const struct {
     const char *name;
     ReadFn fn;
-    char kind; /* 't' TGA, 'g' GIF, 'h' HDR */
+    char kind; /* 't' TGA, 'g' GIF, 'h' HDR, 'j' JPEG */
     ImreadBytesFn bytes;
 } CORPUS[] = {
     {"card.gif", imread_gif, 'g', imread_gif_bytes},
@@ -488,6 +489,13 @@ static const struct {
     {"scenes/image_map_card.gif", imread_gif, 'g', imread_gif_bytes},
     {"scenes/image_map_card.tga", imread_tga, 't', imread_tga_bytes},
     {"scenes/image_map_card.hdr", imread_hdr, 'h', imread_hdr_bytes},
+#ifdef PT_HAVE_LIBJPEG
+    {"card.jpg", imread_jpeg, 'j', imread_jpeg_bytes},
+    {"card_grey.jpg", imread_jpeg, 'j', imread_jpeg_bytes},
+    {"noise444.jpg", imread_jpeg, 'j', imread_jpeg_bytes},
+    {"noise_progressive.jpg", imread_jpeg, 'j', imread_jpeg_bytes},
+    {"scenes/image_map_card.jpg", imread_jpeg, 'j', imread_jpeg_bytes},
+#endif
 };
 
 static void corpus_path(char *p, size_t n, const char *name)
@@ -684,11 +692,37 @@ static void test_against_oiio(void)
     }
 }
 
+#ifdef PT_HAVE_LIBJPEG
+/* JPEG through libjpeg: the messages for a file that is not one and for
+ * one cut in its data (libjpeg pads it with grey and warns; we refuse). */
+static void test_jpeg(void)
+{
+    char path[1024];
+    corpus_path(path, sizeof path, "card.jpg");
+    size_t n;
+    unsigned char *d = slurp(path, &n);
+    if (!d) {
+        check(0, "cannot read card.jpg");
+        return;
+    }
+    expect_error(imread_jpeg_bytes, "\xff\xd9", 2, "not a JPEG file", "JPEG: signature");
+    expect_error(imread_jpeg_bytes, d, n - 300, "truncated JPEG file", "JPEG: data cut");
+    expect_error(imread_jpeg_bytes, d, 100, "JPEG datastream contains no image",
+                 "JPEG: header cut (libjpeg's message)");
+    free(d);
+}
+#endif
+
 int main(void)
 {
     test_tga();
     test_gif();
     test_hdr();
+#ifdef PT_HAVE_LIBJPEG
+    test_jpeg();
+#else
+    printf("SKIP: povtrace built without libjpeg: JPEG goes through the OpenImageIO module\n");
+#endif
     test_damage();
     {
         Imread im;
