@@ -13,6 +13,6 @@ TESTS += tests/unit/test_cli
 
 # Scripts running the built program (skip, exit 77, if it is not built).
 TESTS += tests/cli/basic.sh tests/cli/output.sh tests/cli/formats.sh \
-	tests/cli/gamma.sh
+	tests/cli/gamma.sh tests/cli/imgfmt_module.sh
 EXTRA_DIST += tests/cli/common.sh tests/cli/basic.sh tests/cli/output.sh \
-	tests/cli/formats.sh tests/cli/gamma.sh
+	tests/cli/formats.sh tests/cli/gamma.sh tests/cli/imgfmt_module.sh

@@ -46,6 +46,7 @@ CONFORMANCE_SCENES = \
 	scenes/mesh_textures.pov \
 	scenes/no_shadow.pov \
 	scenes/image_map_formats.pov \
+	scenes/image_map_module.pov \
 	scenes/image_map_types.pov \
 	scenes/patch_flatness_both.pov \
 	scenes/patch_flatness_one.pov \
