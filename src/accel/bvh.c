@@ -7,6 +7,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 
 #include "math/raybox.h"
 #include "shapes/shapes.h"
@@ -26,17 +27,24 @@ static inline bool slab_hit(const BvhNode *n, const RayBox *p, double t0, double
     return raybox_hit_f(p, n->b6, t0, t1);
 }
 
-/* Does the segment (t0, t1) meet box b (an object's own world box, in a
- * list)?  A list has no boxes of its own and a cone, a torus or a CSG node
- * costs many box tests; a sphere's test is about as cheap as a box test,
- * so spheres skip it (bench/bvh_cross's list/tree crossover was measured
- * on spheres).  Infinite boxes meet every ray (no special case needed). */
-static inline bool own_box_hit(const Object *o, const BBox *b, const RayBox *p, double t0,
-                               double t1)
+/* A BBox's six numbers in the order math/raybox.h reads a box (lo x y z,
+ * hi x y z), in place. */
+_Static_assert(sizeof(BBox) == 6 * sizeof(double) && offsetof(BBox, hi) == 3 * sizeof(double),
+               "BBox is six doubles, lo then hi");
+static inline const double *box6(const BBox *b)
 {
-    if (o->cls == &sphere_class)
-        return true;
-    return raybox_hit_d(p, b->lo, b->hi, t0, t1);
+    return (const double *)(const void *)b;
+}
+
+/* Does a list's object o, of world box b, need its box tested before its
+ * own intersection?  A list has no boxes of its own and a cone, a torus
+ * or a CSG node costs many box tests; a sphere's test is about as cheap as
+ * a box test, so spheres skip it (bench/bvh_cross's list/tree crossover
+ * was measured on spheres), and so do unbounded objects, whose infinite
+ * box (bbox_infinite()) meets every ray. */
+static inline bool own_box_wanted(const Object *o, const BBox *b)
+{
+    return o->cls != &sphere_class && !(b->lo.x <= -DBL_MAX);
 }
 
 /* Nearest-hit state shared by the list and tree loops. */
@@ -53,32 +61,29 @@ typedef struct Nearest {
     BvhCounts *counts;
 } Nearest;
 
-void bvh_count_slow(BvhCounts *c, const Object *o, int hits)
+void bvh_kinds_assign(BvhCounts *c, Object *const *objs, int n)
 {
-    int k = 0;
-    while (k < c->n_kinds && c->cls[k] != o->cls)
-        k++;
-    if (k == c->n_kinds) {
-        if (k < BVH_KINDS) {
-            c->cls[k] = o->cls;
-            c->n_kinds++;
-        } else {
-            k = BVH_KINDS - 1;
+    for (int i = 0; i < n; i++) {
+        const ObjectClass *cls = objs[i]->cls;
+        int k = 0;
+        while (k < c->n_kinds && c->cls[k] != cls)
+            k++;
+        if (k == c->n_kinds) {
+            if (k < BVH_KINDS)
+                c->cls[c->n_kinds++] = cls;
+            else
+                k = BVH_KINDS - 1;
         }
+        objs[i]->stat_kind = (unsigned short)k;
     }
-    if (c->cls[k] == o->cls) {
-        /* the class's own entry, else the next one; a taken pair is left
-         * to its first two classes (overwriting would make two classes
-         * that hash alike evict each other on every call) */
-        unsigned h = bvh_class_hash(o->cls), h2 = (h + 1) & (BVH_CLASS_HASH - 1);
-        if (!c->slot[h])
-            c->slot[h] = (unsigned char)(k + 1);
-        else if (!c->slot[h2])
-            c->slot[h2] = (unsigned char)(k + 1);
-    }
-    c->tests++;
-    c->kind_tests[k]++;
-    c->kind_hits[k] += hits > 0;
+}
+
+unsigned long long bvh_count_tests(const BvhCounts *c)
+{
+    unsigned long long t = 0;
+    for (int k = 0; k < BVH_KINDS; k++)
+        t += c->kind_tests[k];
+    return t;
 }
 
 /* Two hits closer than this, relative to their distance, are one surface
@@ -170,12 +175,27 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     s.hl.nearest_only = true; /* near_try's choice depends on o's nearest hit alone */
     for (int i = 0; i < b->n_unbounded; i++)
         near_try(&s, b->unbounded[i], b->unb_order[i]);
-    RayBox p = raybox_pre(r->o, r->d);
     if (b->flat) {
-        for (int i = 0; i < b->n_prims; i++)
-            if (own_box_hit(b->objs[i], &b->boxes[i], &p, tmin, s.best))
-                near_try(&s, b->objs[i], (uint32_t)i);
+        /* The ray's slab data only once a box is tested (a list of
+         * spheres and planes needs none). */
+        RayBox p;
+        bool have_p = false;
+        for (int i = 0; i < b->n_prims; i++) {
+            const Object *o = b->objs[i];
+            if (o->flags & skip_flags)
+                continue;
+            if (own_box_wanted(o, &b->boxes[i])) {
+                if (!have_p) {
+                    p = raybox_pre(r->o, r->d);
+                    have_p = true;
+                }
+                if (!raybox_hit_6(&p, box6(&b->boxes[i]), tmin, s.best))
+                    continue;
+            }
+            near_try(&s, o, (uint32_t)i);
+        }
     } else if (b->n_nodes > 0) {
+        RayBox p = raybox_pre(r->o, r->d);
         uint32_t stack[BVH_STACK];
         int sp = 0;
         if (slab_hit(&b->nodes[0], &p, tmin, s.best, counts))
@@ -231,12 +251,12 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
             const Object *o = b->objs[i];
             if (o->flags & skip_flags)
                 continue;
-            if (o->cls != &sphere_class && !(b->boxes[i].lo.x <= -DBL_MAX)) {
+            if (own_box_wanted(o, &b->boxes[i])) {
                 if (!have_p) {
                     p = raybox_pre(r->o, r->d);
                     have_p = true;
                 }
-                if (!raybox_hit_d(&p, b->boxes[i].lo, b->boxes[i].hi, tmin, tmax))
+                if (!raybox_hit_6(&p, box6(&b->boxes[i]), tmin, tmax))
                     continue;
             }
             if (visit(ctx, o))

@@ -68,52 +68,37 @@ void bvh_free(Bvh *b);
 /* Most object kinds counted separately (more share the last slot). */
 #define BVH_KINDS 24
 
-/* Entries of BvhCounts.slot: a class's counter slot is found by hashing
- * its address to this many entries (a power of two). */
-#define BVH_CLASS_HASH 64
-
-/* Query counters, one set per thread: object intersection calls in all
- * and by class (with how many found a hit), and node box tests.  All zero
- * is the empty state. */
+/* Query counters, one set per thread: object intersection calls by kind
+ * (with how many found a hit), and node box tests.  The kinds are slots:
+ * cls[k] is the class of the objects whose stat_kind is k (the renderer
+ * fills cls and n_kinds and numbers its objects before tracing, the same
+ * for every thread: bvh_kinds_assign).  All zero is the empty state (every
+ * object then counts in slot 0). */
 typedef struct BvhCounts {
-    unsigned long long tests, box_tests;
+    unsigned long long box_tests;
     const ObjectClass *cls[BVH_KINDS];
     unsigned long long kind_tests[BVH_KINDS], kind_hits[BVH_KINDS];
     int n_kinds;
-    /* 1 + the slot in cls[] of a class hashing here or to the entry
-     * before (bvh_class_hash; two classes may hash alike, the second then
-     * takes the next entry); 0: none yet.  A guess, checked against
-     * cls[] (a third alike takes the slow path). */
-    unsigned char slot[BVH_CLASS_HASH];
 } BvhCounts;
 
-/* Fibonacci hashing of a class's address to [0, BVH_CLASS_HASH). */
-static inline unsigned bvh_class_hash(const ObjectClass *cls)
-{
-    return (unsigned)(((uint64_t)(uintptr_t)cls * 0x9e3779b97f4a7c15u) >> 58);
-}
+/* Number the kinds of objs[0..n) into c->cls (in order of first
+ * appearance; beyond BVH_KINDS kinds the last slot is shared) and set each
+ * object's stat_kind to its slot.  Once per render, before tracing. */
+void bvh_kinds_assign(BvhCounts *c, Object *const *objs, int n);
 
-/* The slow path of bvh_count: finds or adds the class's slot. */
-void bvh_count_slow(BvhCounts *c, const Object *o, int hits);
-
-/* Count one intersection call of o that found `hits` hits.  Inline: it is
- * called once per object test (6 % of a small scene's instructions when it
- * was a call with a linear search). */
+/* Count one intersection call of o that found `hits` hits.  Inline, and
+ * an index held by the object: it is called once per object test (a
+ * search of the class's slot by hashing its address was 4 % of a small
+ * scene's instructions). */
 static inline void bvh_count(BvhCounts *c, const Object *o, int hits)
 {
-    unsigned h = bvh_class_hash(o->cls);
-    unsigned s = c->slot[h];
-    if (!(s && c->cls[s - 1] == o->cls)) {
-        s = c->slot[(h + 1) & (BVH_CLASS_HASH - 1)];
-        if (!(s && c->cls[s - 1] == o->cls)) {
-            bvh_count_slow(c, o, hits);
-            return;
-        }
-    }
-    c->tests++;
-    c->kind_tests[s - 1]++;
-    c->kind_hits[s - 1] += hits > 0;
+    unsigned k = o->stat_kind;
+    c->kind_tests[k]++;
+    c->kind_hits[k] += hits > 0;
 }
+
+/* Intersection calls counted in all (the sum over the kinds). */
+unsigned long long bvh_count_tests(const BvhCounts *c);
 
 /* Nearest hit with t in (tmin, tmax) among objects with none of skip_flags;
  * ties in t go to the object earliest in the scene, as the plain list

@@ -93,6 +93,16 @@ static inline bool raybox_hit_f(const RayBox *p, const float b[6], double t0, do
                        b[p->far[1]], b[p->far[2]], t0, t1);
 }
 
+/* The test on a double box b = {lo x, y, z, hi x, y, z}, read in place
+ * (a BBox's six numbers, as the flat list and CSG store them): no copy of
+ * the box to the stack first, which raybox_hit_d's by-value corners cost
+ * (about 9 instructions a test, and the registers the indices then need). */
+static inline bool raybox_hit_6(const RayBox *p, const double b[6], double t0, double t1)
+{
+    return raybox_span(p, b[p->near[0]], b[p->near[1]], b[p->near[2]], b[p->far[0]],
+                       b[p->far[1]], b[p->far[2]], t0, t1);
+}
+
 /* The test on a double box from lo to hi (object world boxes). */
 static inline bool raybox_hit_d(const RayBox *p, Vec3 lo, Vec3 hi, double t0, double t1)
 {

@@ -419,6 +419,12 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
     Worker *wk = aligned_workers(nt);
     if (!wk)
         return fail(err, PT_ERR_NOMEM, "out of memory");
+    /* Every thread counts object tests in the same kind slots. */
+    bvh_kinds_assign(&wk[0].cnt.bvh, s->objects, s->n_objects);
+    for (int i = 1; i < nt; i++) {
+        memcpy(wk[i].cnt.bvh.cls, wk[0].cnt.bvh.cls, sizeof wk[i].cnt.bvh.cls);
+        wk[i].cnt.bvh.n_kinds = wk[0].cnt.bvh.n_kinds;
+    }
     if (!bvh_build(&ctx.bvh, s->objects, s->n_objects, nt, BVH_AUTO)) {
         free_workers(wk);
         return fail(err, PT_ERR_NOMEM, "out of memory");
@@ -509,11 +515,13 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
             stats->shadow_rays += wk[i].cnt.shadow_rays;
             stats->samples += wk[i].cnt.samples;
             const BvhCounts *bc = &wk[i].cnt.bvh;
-            stats->intersection_tests += bc->tests;
+            stats->intersection_tests += bvh_count_tests(bc);
             stats->bbox_tests += bc->box_tests;
             stats->shadow_cache_hits += wk[i].cnt.shadow_cache_hits;
+            /* Kinds in scene order; those never tested are not listed. */
             for (int k = 0; k < bc->n_kinds; k++)
-                stats_add_kind(stats, bc->cls[k]->name, bc->kind_tests[k], bc->kind_hits[k]);
+                if (bc->kind_tests[k])
+                    stats_add_kind(stats, bc->cls[k]->name, bc->kind_tests[k], bc->kind_hits[k]);
         }
         stats->parse_seconds = ps->parse_seconds;
         stats->prepare_seconds = t1 - t0;

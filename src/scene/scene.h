@@ -386,6 +386,10 @@ typedef struct Object {
     const Texture *texture;    /* NULL: inherit / default */
     const Interior *interior;  /* NULL: default (ior 1) */
     unsigned flags;
+    /* Set by the renderer before tracing, on the scene's top-level
+     * objects: the slot of the object's kind in the per-thread test
+     * counters (accel/bvh.h: bvh_count), in the padding after flags. */
+    unsigned short stat_kind;
 } Object;
 
 /* Primitives (src/shapes/).  Each has a constructor that allocates in the

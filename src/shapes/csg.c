@@ -25,6 +25,7 @@
  * A node's own `inverse` is applied by object_inside(). */
 #include "shapes/csg.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #include "math/raybox.h"
@@ -54,9 +55,12 @@ static BBox box_join(BBox a, BBox b)
 /* Does the ray meet child box b within (tmin, tmax)?  The slab test is
  * math/raybox.h's (the ray's part computed once per node, not once per
  * child and axis). */
+_Static_assert(sizeof(BBox) == 6 * sizeof(double) && offsetof(BBox, hi) == 3 * sizeof(double),
+               "BBox is six doubles, lo then hi");
 static bool ray_meets_box(const BBox *b, const RayBox *r, double tmin, double tmax)
 {
-    return raybox_hit_d(r, b->lo, b->hi, tmin, tmax);
+    /* Read in place: a BBox is raybox.h's six numbers. */
+    return raybox_hit_6(r, (const double *)(const void *)b, tmin, tmax);
 }
 
 /* Margin of the quick inside test below, relative to |p| + 1: far larger

@@ -9,7 +9,7 @@
 
 #include "check.h"
 
-/* Both variants on the box lo..hi; they must agree, and give `want`. */
+/* The three variants on the box lo..hi; they must agree, and give `want`. */
 static void both(Vec3 o, Vec3 d, Vec3 lo, Vec3 hi, double t0, double t1, int want,
                  const char *what)
 {
@@ -20,6 +20,9 @@ static void both(Vec3 o, Vec3 d, Vec3 lo, Vec3 hi, double t0, double t1, int wan
     check(raybox_hit_d(&p, lo, hi, t0, t1) == want, msg);
     snprintf(msg, sizeof msg, "%s (float box)", what);
     check(raybox_hit_f(&p, b, t0, t1) == want, msg);
+    const double b6[6] = {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z};
+    snprintf(msg, sizeof msg, "%s (double box in place)", what);
+    check(raybox_hit_6(&p, b6, t0, t1) == want, msg);
 }
 
 int main(void)

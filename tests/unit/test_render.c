@@ -466,8 +466,40 @@ static void test_aa_window_edges(void)
     scene_free(s);
 }
 
+/* The per-kind test counts: a plane and a sphere (a flat list) and no
+ * light, so every camera ray tests each once: w * h tests of each kind,
+ * listed in scene order, summing to the total, and the same counts with
+ * one thread and with three. */
+static void test_stats_kinds(void)
+{
+    Scene *s = base_scene();
+    scene_add_object(s, plane_new(&s->arena, v3(0, 1, 0), -1));
+    scene_add_object(s, sphere_new(&s->arena, v3(0, 0, 5), 1));
+    int w = 9, h = 7;
+    PtStats s1, s3;
+    free(render(s, w, h, 1, 0, 1, &s1));
+    free(render(s, w, h, 3, 0, 1, &s3));
+    check(s1.n_kinds == 2 && strcmp(s1.kinds[0].name, "plane") == 0 &&
+              strcmp(s1.kinds[1].name, "sphere") == 0,
+          "stats: the kinds tested, in scene order");
+    check(s1.kinds[0].tests == (unsigned long long)(w * h) &&
+              s1.kinds[1].tests == (unsigned long long)(w * h) &&
+              s1.intersection_tests == s1.kinds[0].tests + s1.kinds[1].tests,
+          "stats: one test of each object per camera ray, summing to the total");
+    /* The sphere (radius 1 at distance 5, the image 1 wide) covers the
+     * centre pixel and not the corners. */
+    check(s1.kinds[1].hits > 0 && s1.kinds[1].hits < s1.kinds[1].tests,
+          "stats: the sphere's hits counted apart from its tests");
+    check(s3.n_kinds == 2 && s3.kinds[0].tests == s1.kinds[0].tests &&
+              s3.kinds[0].hits == s1.kinds[0].hits && s3.kinds[1].tests == s1.kinds[1].tests &&
+              s3.kinds[1].hits == s1.kinds[1].hits,
+          "stats: the same per-kind counts with three threads");
+    scene_free(s);
+}
+
 int main(void)
 {
+    test_stats_kinds();
     test_interior_fade();
     test_legacy_opacity();
     test_media();
