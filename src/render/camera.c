@@ -29,8 +29,9 @@ Sample render_sample_at(const RenderCtx *ctx, RenderCounters *cnt, double px, do
     Ray r = render_camera_ray(&ctx->scene->camera, sx, sy);
     double trans = 0.0;
     cnt->samples++;
-    Rgb c = render_trace(ctx, cnt, &r, render_ray_tmin(r.o, 0.0), 1, 1.0, &ctx->camera_media,
-                         OBJ_NO_IMAGE, &trans);
+    /* A perspective camera's rays share their origin, so their start. */
+    double tmin = isnan(ctx->camera_tmin) ? render_ray_tmin(r.o, 0.0) : ctx->camera_tmin;
+    Rgb c = render_trace(ctx, cnt, &r, tmin, 1, 1.0, &ctx->camera_media, OBJ_NO_IMAGE, &trans);
     Sample s = {c.r, c.g, c.b, 1.0 - trans};
     return s;
 }

@@ -406,7 +406,9 @@ int pt_render(PtScene *ps, const PtOptions *opt, float *rgba, PtStats *stats, Pt
         object_prepare(s->objects[i]);
         render_mark_opaque(s->objects[i]);
     }
-    RenderCtx ctx = {.scene = s, .opt = opt, .width = w, .height = h};
+    RenderCtx ctx = {.scene = s, .opt = opt, .width = w, .height = h, .camera_tmin = NAN};
+    if (s->camera.kind != CAM_ORTHOGRAPHIC)
+        ctx.camera_tmin = render_ray_tmin(s->camera.location, 0.0);
     camera_media(&ctx);
     /* Pixels outside the render window are zero.  A full window writes
      * every pixel, and clearing first would only fault in the buffer's

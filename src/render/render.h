@@ -63,6 +63,9 @@ typedef struct RenderCtx {
     bool fog_off;             /* the camera is inside a non-hollow object: POV-Ray
                                  then shows no fog (measured) */
     RadCache *rad;            /* radiosity's irradiance cache; NULL: none */
+    /* Start of every camera ray (render_ray_tmin of its origin) when all
+     * start at the camera's location (perspective); NAN: per ray. */
+    double camera_tmin;
 } RenderCtx;
 
 /* A sample: linear rgb and alpha. */
@@ -187,8 +190,20 @@ Rgb render_area_combine(int n1, int n2, int adaptive, RenderAreaSampler sample, 
  * light's own unless it is oriented). */
 Vec3 render_area_sample_pos(const Light *l, Vec3 axis1, Vec3 axis2, double u, double v);
 
-/* Direction (unit) and distance from p to light l. */
-void render_light_vector(const Light *l, Vec3 p, Vec3 *ldir, double *ldist);
+/* Direction (unit) and distance from p to light l.  Inline: once per
+ * light and shaded point (the call passed p on the stack). */
+static inline void render_light_vector(const Light *l, Vec3 p, Vec3 *ldir, double *ldist)
+{
+    if (l->kind == LIGHT_PARALLEL) {
+        /* Light travels from pos towards point_at everywhere. */
+        *ldir = v3_norm(v3_sub(l->pos, l->point_at));
+        *ldist = INFINITY;
+        return;
+    }
+    Vec3 v = v3_sub(l->pos, p);
+    *ldist = v3_len(v);
+    *ldir = *ldist > 0 ? v3_scale(v, 1.0 / *ldist) : v3(0, 1, 0);
+}
 
 /* POV-Ray's empirical Fresnel-like weight used by metallic highlights and
  * metallic reflection: 0 at normal incidence, 1 at grazing; cosang is the

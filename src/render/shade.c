@@ -79,19 +79,6 @@ int render_hit_surface(const Hit *h, Vec3 p, SurfaceTex *out)
     return k;
 }
 
-void render_light_vector(const Light *l, Vec3 p, Vec3 *ldir, double *ldist)
-{
-    if (l->kind == LIGHT_PARALLEL) {
-        /* Light travels from pos towards point_at everywhere. */
-        *ldir = v3_norm(v3_sub(l->pos, l->point_at));
-        *ldist = INFINITY;
-        return;
-    }
-    Vec3 v = v3_sub(l->pos, p);
-    *ldist = v3_len(v);
-    *ldir = *ldist > 0 ? v3_scale(v, 1.0 / *ldist) : v3(0, 1, 0);
-}
-
 /* Spotlight multiplier for light leaving towards -ldir: with c the cosine
  * of the angle to the axis, t = (c - cos falloff)/(cos radius - cos falloff)
  * clamped to [0,1], the factor is (3t^2 - 2t^3) * c^tightness.  Fitted on

@@ -497,8 +497,42 @@ static void test_stats_kinds(void)
     scene_free(s);
 }
 
+/* Camera rays start at RENDER_TMIN_REL * |location| (render_ray_tmin of
+ * their origin; perspective rays share it): with the camera at x = 1e6 that
+ * is 1e-5, so a plane 5e-6 in front is passed (the one at z = 1 behind it
+ * is seen, red) and one at 2e-5 is seen (green), for both camera kinds. */
+static void test_camera_tmin(void)
+{
+    for (int kind = 0; kind < 2; kind++) {
+        for (int near = 0; near < 2; near++) {
+            Scene *s = base_scene();
+            s->camera.kind = kind ? CAM_ORTHOGRAPHIC : CAM_PERSPECTIVE;
+            s->camera.location = v3(1e6, 0, 0);
+            Object *a = plane_new(&s->arena, v3(0, 0, -1), near ? -5e-6 : -2e-5);
+            Object *b = plane_new(&s->arena, v3(0, 0, -1), -1);
+            Finish f = finish_default;
+            f.ambient = rgb(1, 1, 1);
+            f.diffuse = 0;
+            a->texture = make_texture(s, colour(0, 1, 0, 0, 0), f);
+            b->texture = make_texture(s, colour(1, 0, 0, 0, 0), f);
+            scene_add_object(s, a);
+            scene_add_object(s, b);
+            float *img = render(s, 3, 3, 1, 0, 1, NULL);
+            const float *c = px(img, 3, 1, 1);
+            char what[96];
+            snprintf(what, sizeof what, "%s camera: a plane %s the camera rays' start is %s",
+                     kind ? "orthographic" : "perspective", near ? "before" : "after",
+                     near ? "passed" : "seen");
+            check(near ? (c[0] == 1.0f && c[1] == 0.0f) : (c[0] == 0.0f && c[1] == 1.0f), what);
+            free(img);
+            scene_free(s);
+        }
+    }
+}
+
 int main(void)
 {
+    test_camera_tmin();
     test_stats_kinds();
     test_interior_fade();
     test_legacy_opacity();
