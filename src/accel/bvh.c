@@ -36,15 +36,16 @@ static inline const double *box6(const BBox *b)
     return (const double *)(const void *)b;
 }
 
-/* Does a list's object o, of world box b, need its box tested before its
- * own intersection?  A list has no boxes of its own and a cone, a torus
- * or a CSG node costs many box tests; a sphere's test is about as cheap as
- * a box test, so spheres skip it (bench/bvh_cross's list/tree crossover
- * was measured on spheres), and so do unbounded objects, whose infinite
- * box (bbox_infinite()) meets every ray. */
-static inline bool own_box_wanted(const Object *o, const BBox *b)
+/* Does a list's object of world box b need its box tested before its own
+ * intersection?  A list has no boxes of its own; every bounded object's
+ * box is tested, spheres too: the box test (about 30 instructions) rejects
+ * a sphere the ray misses for less than the call of its intersection
+ * (about 90 with the hit list's bookkeeping; measured: scenes/ambient.pov,
+ * four spheres and a box, 103.0M -> 86.7M instructions).  Unbounded
+ * objects skip it: their infinite box (bbox_infinite()) meets every ray. */
+static inline bool own_box_wanted(const BBox *b)
 {
-    return o->cls != &sphere_class && !(b->lo.x <= -DBL_MAX);
+    return !(b->lo.x <= -DBL_MAX);
 }
 
 /* Nearest-hit state shared by the list and tree loops. */
@@ -184,7 +185,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
             const Object *o = b->objs[i];
             if (o->flags & skip_flags)
                 continue;
-            if (own_box_wanted(o, &b->boxes[i])) {
+            if (own_box_wanted(&b->boxes[i])) {
                 if (!have_p) {
                     p = raybox_pre(r->o, r->d);
                     have_p = true;
@@ -251,7 +252,7 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
             const Object *o = b->objs[i];
             if (o->flags & skip_flags)
                 continue;
-            if (own_box_wanted(o, &b->boxes[i])) {
+            if (own_box_wanted(&b->boxes[i])) {
                 if (!have_p) {
                     p = raybox_pre(r->o, r->d);
                     have_p = true;

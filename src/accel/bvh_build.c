@@ -490,7 +490,11 @@ static void ref_set(PrimRef *r, const BBox *w, uint32_t idx)
 }
 
 /* The list form: the scene's array as it is, with each object's world box
- * (infinite for unbounded ones) for the per-object box test in bvh.c. */
+ * (infinite for unbounded ones) for the per-object box test in bvh.c,
+ * rounded outward to float as the tree's boxes are: the same margin around
+ * every object in both forms (a sphere's box c +- r is rounded to double,
+ * and a ray parallel to a face, tangent to the sphere within that rounding,
+ * must not lose a hit the sphere's own test gives it). */
 static bool flat_list(Bvh *b, Object *const *objs, int n)
 {
     b->flat = true;
@@ -503,6 +507,10 @@ static bool flat_list(Bvh *b, Object *const *objs, int n)
         return false;
     for (int i = 0; i < n; i++) {
         BBox w = object_world_box(objs[i]);
+        if (box_usable(&w)) {
+            w.lo = v3(round_down(w.lo.x), round_down(w.lo.y), round_down(w.lo.z));
+            w.hi = v3(round_up(w.hi.x), round_up(w.hi.y), round_up(w.hi.z));
+        }
         b->boxes[i] = box_usable(&w) ? w : bbox_infinite();
     }
     return true;

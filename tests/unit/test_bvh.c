@@ -501,8 +501,57 @@ static void shaft_scenes(void)
            culled, feelers);
 }
 
+/* Rays parallel to a sphere's box faces (two direction components zero:
+ * an orthographic camera, a light straight above), in the plane of the
+ * sphere's extreme x = c.x + r and a few ulps either side, where the
+ * sphere's own test decides its tangent hits from its rounding: a flat
+ * list of the sphere finds a hit exactly when the sphere's intersection
+ * lists one (the list's box test must not drop a hit whose plane lies
+ * beyond the box's rounded face; its boxes are rounded outward). */
+static void grazing_list(void)
+{
+    Arena a;
+    arena_init(&a);
+    rng_state = 77;
+    int bad = 0, hits = 0, rays = 0;
+    for (int k = 0; k < 400; k++) {
+        Object *o = sphere_new(&a, rnd_vec(-3, 3), rndr(0.01, 2.0));
+        const Sphere *sp = (const Sphere *)o;
+        Object *objs[1] = {o};
+        Bvh list;
+        if (!bvh_build(&list, objs, 1, 1, BVH_FORCE_LIST)) {
+            bad++;
+            continue;
+        }
+        double x = sp->centre.x + sp->radius;
+        for (int u = 0; u < 4; u++)
+            x = nextafter(x, -INFINITY);
+        for (int u = 0; u < 9; u++, x = nextafter(x, INFINITY)) {
+            Ray r = {v3(x, sp->centre.y, sp->centre.z - 10.0), v3(0, 0, 1)};
+            Hit buf[4], h;
+            HitList hl;
+            hitlist_init(&hl, buf, 4);
+            bool own = object_intersect(o, &r, 1e-9, DBL_MAX, &hl) > 0;
+            hitlist_free(&hl);
+            BvhCounts c = {0};
+            bool found = bvh_nearest(&list, &r, 1e-9, DBL_MAX, 0, &h, &c);
+            bad += own != found;
+            hits += own;
+            rays++;
+        }
+        bvh_free(&list);
+    }
+    char what[96];
+    snprintf(what, sizeof what, "grazing rays along a sphere's box face: list = sphere (%d of %d)",
+             bad, rays);
+    check(bad == 0, what);
+    check(hits > 0 && hits < rays, "grazing: some of the rays hit, some miss");
+    arena_free(&a);
+}
+
 int main(void)
 {
+    grazing_list();
     shaft_scenes();
     coincident_faces();
     small_scenes();
