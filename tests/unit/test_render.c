@@ -107,7 +107,9 @@ static void test_head_on(void)
     /* Corner pixel misses: default background is black with transmit 1. */
     const float *m = px(b, 11, 0, 0);
     check(m[0] == 0 && m[1] == 0 && m[2] == 0 && m[3] == 0, "miss: background black, alpha 0");
-    check(st.samples == 121 && st.rays >= 121 && st.shadow_rays > 0 && st.intersection_tests >= 121,
+    /* (The list tests the sphere's box first: rays that miss it are no
+     * intersection test.) */
+    check(st.samples == 121 && st.rays >= 121 && st.shadow_rays > 0 && st.intersection_tests > 0,
           "stats counted");
     free(b);
 
@@ -467,14 +469,16 @@ static void test_aa_window_edges(void)
 }
 
 /* The per-kind test counts: a plane and a sphere (a flat list) and no
- * light, so every camera ray tests each once: w * h tests of each kind,
- * listed in scene order, summing to the total, and the same counts with
- * one thread and with three. */
+ * light.  The camera is inside the sphere's box (centre (2, 2, 2), radius
+ * 3: the box is [-1, 5]^3) but outside the sphere (|c| = 3.46), so every
+ * camera ray passes the box test and tests each object once: w * h tests
+ * of each kind, listed in scene order, summing to the total, and the same
+ * counts with one thread and with three. */
 static void test_stats_kinds(void)
 {
     Scene *s = base_scene();
     scene_add_object(s, plane_new(&s->arena, v3(0, 1, 0), -1));
-    scene_add_object(s, sphere_new(&s->arena, v3(0, 0, 5), 1));
+    scene_add_object(s, sphere_new(&s->arena, v3(2, 2, 2), 3));
     int w = 9, h = 7;
     PtStats s1, s3;
     free(render(s, w, h, 1, 0, 1, &s1));
@@ -486,8 +490,8 @@ static void test_stats_kinds(void)
               s1.kinds[1].tests == (unsigned long long)(w * h) &&
               s1.intersection_tests == s1.kinds[0].tests + s1.kinds[1].tests,
           "stats: one test of each object per camera ray, summing to the total");
-    /* The sphere (radius 1 at distance 5, the image 1 wide) covers the
-     * centre pixel and not the corners. */
+    /* The rays towards +x +y (top right) meet the sphere, those towards
+     * the bottom left do not. */
     check(s1.kinds[1].hits > 0 && s1.kinds[1].hits < s1.kinds[1].tests,
           "stats: the sphere's hits counted apart from its tests");
     check(s3.n_kinds == 2 && s3.kinds[0].tests == s1.kinds[0].tests &&
