@@ -214,16 +214,28 @@ static bool feeler_visit(void *vf, const Object *o)
     return false;
 }
 
+/* Inlined even where the compiler would rather call: the body of
+ * render_shadow_filter in render_light_arriving, so that the one feeler of
+ * a point light does not pass its point, direction and colour (72 bytes)
+ * through the stack twice more. */
+#if defined(__GNUC__)
+#define SHADE_INLINE static inline __attribute__((always_inline))
+#else
+#define SHADE_INLINE static inline
+#endif
+
 /* The shadow feeler collects every crossing of the segment (p, p + dist
  * dir) and multiplies the light by (filter * pigment + transmit) of each
  * surface crossed, as POV-Ray 3.7 does (measured: a plane of rgbft
  * <.7,.5,.3,.2,.3> passes .44 .40 .36 of the light).  An opaque crossing
- * ends the search (the BVH's any-hit traversal stops there). */
-Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Bvh *objs, const Light *l,
-                         Vec3 p, Vec3 dir, double dist, double tmin, Rgb lc)
+ * ends the search (the BVH's any-hit traversal stops there).
+ * render_shadow_filter, with p and dir by address. */
+SHADE_INLINE Rgb shadow_feeler(const RenderCtx *ctx, RenderCounters *cnt, const Bvh *objs,
+                               const Light *l, const Vec3 *p, const Vec3 *dir, double dist,
+                               double tmin, Rgb lc)
 {
     cnt->shadow_rays++;
-    Ray r = {p, dir};
+    Ray r = {*p, *dir};
     Hit buf[16];
     Feeler f = {.r = &r, .tmin = tmin, .tmax = isfinite(dist) ? dist : DBL_MAX, .lc = lc,
                 .counts = &cnt->bvh};
@@ -261,12 +273,19 @@ Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Bvh *o
     return f.lc;
 }
 
+Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Bvh *objs, const Light *l,
+                         Vec3 p, Vec3 dir, double dist, double tmin, Rgb lc)
+{
+    return shadow_feeler(ctx, cnt, objs, l, &p, &dir, dist, tmin, lc);
+}
+
 /* Fading and the spotlight cone are taken once, towards the light's
  * centre; an area light then averages its samples' feelers
  * (render_area_shadow), any other light sends one feeler. */
-Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, Vec3 p,
-                          Vec3 ldir, double ldist, double tmin)
+Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l,
+                          const Vec3 *pp, const Vec3 *ldirp, double ldist, double tmin)
 {
+    Vec3 p = *pp, ldir = *ldirp;
     Rgb lc = l->colour;
     if (l->fade_distance > 0.0) {
         /* POV-Ray: attenuation 2 / (1 + (d / fade_distance)^fade_power);
@@ -287,7 +306,7 @@ Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light
         return lc;
     if (l->area_n1 > 0 && (l->area_n1 > 1 || l->area_n2 > 1))
         return render_area_shadow(ctx, cnt, l, p, tmin, lc);
-    return render_shadow_filter(ctx, cnt, NULL, l, p, ldir, ldist, tmin, lc);
+    return shadow_feeler(ctx, cnt, NULL, l, pp, ldirp, ldist, tmin, lc);
 }
 
 /* Empirical Fresnel-like curve F(x) = A/(x - B)^2 - C of the normalised

@@ -117,7 +117,7 @@ static void shade_local(const RenderCtx *ctx, RenderCounters *cnt, const Finish 
             continue;
         if (fn->diffuse == 0.0 && (!want_high || l->shadowless))
             continue;
-        Rgb lc = render_light_arriving(ctx, cnt, l, p, ld, dist, tmin);
+        Rgb lc = render_light_arriving(ctx, cnt, l, &p, &ld, dist, tmin);
         if (lc.r == 0.0 && lc.g == 0.0 && lc.b == 0.0)
             continue;
         if (fn->diffuse != 0.0) {
@@ -209,13 +209,18 @@ double render_ray_tmin(Vec3 p, double tparent)
 
 /* The colour of one texture at a surface point: local lighting, then the
  * reflected and transmitted rays (see the top of the file).  r is the
- * arriving ray, o the object hit at p with normal n (towards the viewer),
- * tx and pc its texture and pigment colour there; *trans as render_trace. */
+ * arriving ray, o the object hit at *pp with normal *np (towards the
+ * viewer), tx and *pcp its texture and pigment colour there; *trans as
+ * render_trace.  The vectors and the colour by address: a call passes
+ * them through the stack by value (80 bytes, once per shaded point). */
 static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r,
-                         const Object *o, Vec3 p, Vec3 n, double cosv, double tnext,
-                         const Texture *tx, Colour pc, int level, double weight,
-                         const MediumStack *media, unsigned skip_flags, double *trans)
+                         const Object *o, const Vec3 *pp, const Vec3 *np, double cosv,
+                         double tnext, const Texture *tx, const Colour *pcp, int level,
+                         double weight, const MediumStack *media, unsigned skip_flags,
+                         double *trans)
 {
+    const Vec3 p = *pp, n = *np;
+    const Colour pc = *pcp;
     const Scene *s = ctx->scene;
     *trans = 0.0;
     const Finish *fn = texture_finish(tx);
@@ -426,7 +431,7 @@ static Rgb trace_hit(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, do
                 pc.b += st[i].w * st[i].pc.b;
             }
         }
-        Rgb col = trace_surface(ctx, cnt, r, o, p, n, cosv, tnext, st[0].tx, pc, level, weight,
+        Rgb col = trace_surface(ctx, cnt, r, o, &p, &n, cosv, tnext, st[0].tx, &pc, level, weight,
                                 media, skip_flags, trans);
         return fog ? atmos_fog(s, r, h.t, col, trans) : col;
     }
@@ -438,7 +443,7 @@ static Rgb trace_hit(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, do
     *trans = 0.0;
     for (int i = 0; i < ns; i++) {
         double ti;
-        Rgb ci = trace_surface(ctx, cnt, r, o, p, n, cosv, tnext, st[i].tx, st[i].pc, level,
+        Rgb ci = trace_surface(ctx, cnt, r, o, &p, &n, cosv, tnext, st[i].tx, &st[i].pc, level,
                                weight * st[i].w, media, skip_flags, &ti);
         col = rgb_add(col, rgb_scale(ci, st[i].w));
         *trans += st[i].w * ti;
