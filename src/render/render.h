@@ -154,8 +154,8 @@ int render_hit_surface(const Hit *h, Vec3 p, SurfaceTex *out);
  * `ldist` are the unit direction to the light and the distance (INFINITY
  * for a parallel light).  The vectors by address: once per light and
  * shaded point, and a Vec3 by value is copied through the stack. */
-Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l,
-                          const Vec3 *p, const Vec3 *ldir, double ldist, double tmin);
+Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, const Vec3 *p,
+                          const Vec3 *ldir, double ldist, double tmin);
 
 /* Set or clear OBJ_OPAQUE on o and, for CSG, on its children (once per
  * render, after object_prepare; never set on a CSG node itself, whose

@@ -282,8 +282,8 @@ Rgb render_shadow_filter(const RenderCtx *ctx, RenderCounters *cnt, const Bvh *o
 /* Fading and the spotlight cone are taken once, towards the light's
  * centre; an area light then averages its samples' feelers
  * (render_area_shadow), any other light sends one feeler. */
-Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l,
-                          const Vec3 *pp, const Vec3 *ldirp, double ldist, double tmin)
+Rgb render_light_arriving(const RenderCtx *ctx, RenderCounters *cnt, const Light *l, const Vec3 *pp,
+                          const Vec3 *ldirp, double ldist, double tmin)
 {
     Vec3 p = *pp, ldir = *ldirp;
     Rgb lc = l->colour;

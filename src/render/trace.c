@@ -213,11 +213,10 @@ double render_ray_tmin(Vec3 p, double tparent)
  * viewer), tx and *pcp its texture and pigment colour there; *trans as
  * render_trace.  The vectors and the colour by address: a call passes
  * them through the stack by value (80 bytes, once per shaded point). */
-static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r,
-                         const Object *o, const Vec3 *pp, const Vec3 *np, double cosv,
-                         double tnext, const Texture *tx, const Colour *pcp, int level,
-                         double weight, const MediumStack *media, unsigned skip_flags,
-                         double *trans)
+static Rgb trace_surface(const RenderCtx *ctx, RenderCounters *cnt, const Ray *r, const Object *o,
+                         const Vec3 *pp, const Vec3 *np, double cosv, double tnext,
+                         const Texture *tx, const Colour *pcp, int level, double weight,
+                         const MediumStack *media, unsigned skip_flags, double *trans)
 {
     const Vec3 p = *pp, n = *np;
     const Colour pc = *pcp;
