@@ -22,6 +22,7 @@
  * tests/unit/test_noise.c compares against a separate table of values
  * POV-Ray printed (tests/unit/noise_povray.inc). */
 #include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "render/pattern.h"
@@ -131,7 +132,133 @@ static void cell_blend_lanes(const Cell *c, double out[NOISE_LANES])
         out[k] = acc[k];
 }
 
-double pattern_noise(Vec3 p)
+/* The AVX2 path (x86-64 with GCC or Clang; chosen at run time, as the
+ * baseline build targets SSE2 only).  Every lane does the portable code's
+ * operations in its order, so every bit is the same (tests/unit/test_noise
+ * compares the two paths): the floor is vroundpd's, exact, as the integer
+ * floor above; the cell index is the floor's remainder by 4096 worked out
+ * exactly in doubles; the corner sum keeps (((V + Gx dx) + Gy dy) + Gz dz)
+ * times the weight, added corner after corner.  No gathers: the machine
+ * this was measured on (AMD EPYC) runs vgatherdpd slower than the scalar
+ * loads (c4bdaeb).  FMA is not enabled (it would round differently). */
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define NOISE_HAVE_AVX2 1
+#include <immintrin.h>
+
+#define NOISE_AVX2 __attribute__((target("avx2")))
+
+/* The Cell of p as cell_find makes it, three axes at once; false (c
+ * untouched) when a coordinate is NaN or past NOISE_FAST_FLOOR_MAX, where
+ * the caller takes the portable code. */
+NOISE_AVX2 static bool cell_find_avx2(Vec3 p, Cell *c)
+{
+    __m256d v = _mm256_set_pd(0.0, p.z, p.y, p.x);
+    __m256d a = _mm256_andnot_pd(_mm256_set1_pd(-0.0), v);
+    if (_mm256_movemask_pd(_mm256_cmp_pd(a, _mm256_set1_pd(NOISE_FAST_FLOOR_MAX), _CMP_LT_OQ)) !=
+        0xF)
+        return false;
+    /* + 0.0: floor(-0.0) is -0.0, the integer floor's 0 converts to +0.0
+     * (so t = -0.0 there, as in cell_axis). */
+    __m256d fl = _mm256_add_pd(_mm256_floor_pd(v), _mm256_setzero_pd());
+    __m256d t = _mm256_sub_pd(v, fl);
+    /* fl mod 4096 in [0, 4096): fl / 4096 and its floor times 4096 are
+     * exact (a power of two, |fl| < 2^50), so is the difference. */
+    __m256d q = _mm256_floor_pd(_mm256_mul_pd(fl, _mm256_set1_pd(1.0 / NOISE_SIZE)));
+    __m256d m = _mm256_sub_pd(fl, _mm256_mul_pd(q, _mm256_set1_pd(NOISE_SIZE)));
+    int idx[4];
+    _mm_storeu_si128((__m128i *)idx, _mm256_cvttpd_epi32(m));
+    __m256d s =
+        _mm256_mul_pd(_mm256_mul_pd(t, t),
+                      _mm256_sub_pd(_mm256_set1_pd(3.0), _mm256_mul_pd(_mm256_set1_pd(2.0), t)));
+    double tt[4], w0[4], w1[4];
+    _mm256_storeu_pd(tt, t);
+    _mm256_storeu_pd(w0, _mm256_sub_pd(_mm256_set1_pd(1.0), s));
+    _mm256_storeu_pd(w1, s);
+    /* (i + offset) mod 4096 = (m + offset) mod 4096, i = m mod 4096 */
+    c->x = (idx[0] + NOISE_OFFSET) & NOISE_MASK;
+    c->y = (idx[1] + NOISE_OFFSET) & NOISE_MASK;
+    c->z = (idx[2] + NOISE_OFFSET) & NOISE_MASK;
+    for (int k = 0; k < 3; k++) {
+        c->t[k] = tt[k];
+        c->w0[k] = w0[k];
+        c->w1[k] = w1[k];
+    }
+    return true;
+}
+
+/* cell_blend_lanes in one 256-bit operation per step: the vector noise in
+ * lanes 0-2, the noise in lane NOISE_LANE_SCALAR. */
+NOISE_AVX2 static __m256d cell_blend_avx2(const Cell *c)
+{
+    __m256d acc = _mm256_setzero_pd();
+    for (int di = 0; di < 2; di++) {
+        int X = noise_perm1[(c->x + di) & NOISE_MASK];
+        double wx = di ? c->w1[0] : c->w0[0];
+        __m256d dx = _mm256_set1_pd(c->t[0] - di);
+        for (int dj = 0; dj < 2; dj++) {
+            int XY = noise_perm2[X ^ ((c->y + dj) & NOISE_MASK)];
+            double wxy = wx * (dj ? c->w1[1] : c->w0[1]);
+            __m256d dy = _mm256_set1_pd(c->t[1] - dj);
+            for (int dk = 0; dk < 2; dk++) {
+                const double *e = noise_data[noise_label[XY ^ ((c->z + dk) & NOISE_MASK)]];
+                __m256d w = _mm256_set1_pd(wxy * (dk ? c->w1[2] : c->w0[2]));
+                __m256d dz = _mm256_set1_pd(c->t[2] - dk);
+                __m256d s = _mm256_add_pd(_mm256_loadu_pd(e),
+                                          _mm256_mul_pd(_mm256_loadu_pd(e + NOISE_LANES), dx));
+                s = _mm256_add_pd(s, _mm256_mul_pd(_mm256_loadu_pd(e + 2 * NOISE_LANES), dy));
+                s = _mm256_add_pd(s, _mm256_mul_pd(_mm256_loadu_pd(e + 3 * NOISE_LANES), dz));
+                acc = _mm256_add_pd(acc, _mm256_mul_pd(w, s));
+            }
+        }
+    }
+    return acc;
+}
+
+/* The vector noise at p in lanes 0-2 (lane 3: the noise, unclamped, or 0
+ * where the portable code was taken). */
+NOISE_AVX2 static __m256d noise_lanes_avx2(Vec3 p)
+{
+    Cell c;
+    if (!cell_find_avx2(p, &c)) {
+        Vec3 v = pattern_noise_vector_portable(p); /* NaN, or huge */
+        return _mm256_set_pd(0.0, v.z, v.y, v.x);
+    }
+    return cell_blend_avx2(&c);
+}
+
+NOISE_AVX2 static Vec3 noise_vector_avx2(Vec3 p)
+{
+    double v[NOISE_LANES];
+    _mm256_storeu_pd(v, noise_lanes_avx2(p));
+    return v3(v[0], v[1], v[2]);
+}
+
+/* pattern_turbulence's loop with the sum in one register (each lane's
+ * operations those of v3_madd and v3_scale, in the same order). */
+NOISE_AVX2 static Vec3 noise_turbulence_avx2(const Turbulence *t, Vec3 p)
+{
+    __m256d sum = _mm256_setzero_pd();
+    double w = 1.0, f = 1.0;
+    double omega = (float)t->omega, lambda = (float)t->lambda;
+    for (int i = 0; i < t->octaves; i++) {
+        __m256d n = noise_lanes_avx2(v3(p.x * f, p.y * f, p.z * f));
+        sum = _mm256_add_pd(sum, _mm256_mul_pd(n, _mm256_set1_pd(w)));
+        w *= omega;
+        f *= lambda;
+    }
+    double v[NOISE_LANES];
+    _mm256_storeu_pd(v, sum);
+    return v3(v[0] * t->amount.x, v[1] * t->amount.y, v[2] * t->amount.z);
+}
+
+/* Whether the AVX2 path runs: the CPU has it (one load and test). */
+static bool noise_use_avx2(void)
+{
+    return __builtin_cpu_supports("avx2");
+}
+#endif
+
+double pattern_noise_portable(Vec3 p)
 {
     Cell c;
     cell_find(p, &c);
@@ -139,7 +266,7 @@ double pattern_noise(Vec3 p)
     return n < 0.0 ? 0.0 : n > 1.0 ? 1.0 : n;
 }
 
-Vec3 pattern_noise_vector(Vec3 p)
+Vec3 pattern_noise_vector_portable(Vec3 p)
 {
     Cell c;
     double v[NOISE_LANES];
@@ -148,22 +275,57 @@ Vec3 pattern_noise_vector(Vec3 p)
     return v3(v[0], v[1], v[2]);
 }
 
+/* The noise alone takes the portable code on every processor: for one
+ * lane the AVX2 cell costs more instructions than it saves (measured on
+ * fog_turbulence, all scalar noise: 292 against 266 Ir a call). */
+double pattern_noise(Vec3 p)
+{
+    return pattern_noise_portable(p);
+}
+
+Vec3 pattern_noise_vector(Vec3 p)
+{
+#ifdef NOISE_HAVE_AVX2
+    if (noise_use_avx2())
+        return noise_vector_avx2(p);
+#endif
+    return pattern_noise_vector_portable(p);
+}
+
 /* The sum over t->octaves of omega^i noise_vector(lambda^i p), times
  * t->amount.  Measured against vturbulence and a gradient pattern with
  * turbulence: omega and lambda are used at single precision (lambda 2.1
  * in double is off by 5e-6 after 4 octaves, omega .7 by 2e-8; as floats
  * both agree to 1e-15); the amount is a double (as a float: off 1e-9). */
-Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
+Vec3 pattern_turbulence_portable(const Turbulence *t, Vec3 p)
 {
     Vec3 sum = v3(0, 0, 0);
     double w = 1.0, f = 1.0;
     double omega = (float)t->omega, lambda = (float)t->lambda;
     for (int i = 0; i < t->octaves; i++) {
-        sum = v3_madd(sum, pattern_noise_vector(v3_scale(p, f)), w);
+        sum = v3_madd(sum, pattern_noise_vector_portable(v3_scale(p, f)), w);
         w *= omega;
         f *= lambda;
     }
     return v3(sum.x * t->amount.x, sum.y * t->amount.y, sum.z * t->amount.z);
+}
+
+Vec3 pattern_turbulence(const Turbulence *t, Vec3 p)
+{
+#ifdef NOISE_HAVE_AVX2
+    if (noise_use_avx2())
+        return noise_turbulence_avx2(t, p);
+#endif
+    return pattern_turbulence_portable(t, p);
+}
+
+bool pattern_noise_simd(void)
+{
+#ifdef NOISE_HAVE_AVX2
+    return noise_use_avx2();
+#else
+    return false;
+#endif
 }
 
 /* The scalar turbulence of marble, wood and spiral1 (they add it to their

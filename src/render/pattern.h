@@ -73,5 +73,12 @@ Vec3 pattern_turbulence(const Turbulence *t, Vec3 p);
  * not applied), which marble, wood and spiral1 add to their value: in
  * about [-.5, 1.5] with the defaults. */
 double pattern_turbulence_scalar(const Turbulence *t, Vec3 p);
+/* The portable code alone (the functions above take an AVX2 path where
+ * the processor has one, every bit the same): for tests, which compare
+ * the two.  pattern_noise_simd tells whether the other path runs. */
+double pattern_noise_portable(Vec3 p);
+Vec3 pattern_noise_vector_portable(Vec3 p);
+Vec3 pattern_turbulence_portable(const Turbulence *t, Vec3 p);
+bool pattern_noise_simd(void);
 
 #endif /* PT_RENDER_PATTERN_H */

@@ -7,7 +7,9 @@
  * NOISE_TOL: the model reproduced POV-Ray to 1e-14 when it was measured,
  * and a wrong table entry, hash or blend is off by 1e-3 or more. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "render/pattern.h"
 #include "scene/scene.h"
@@ -114,11 +116,81 @@ static void test_structure(void)
     check(pattern_noise(v3(p.x + 1, p.y, p.z)) != n, "but not 1");
 }
 
+/* A seeded generator for test_paths (xorshift64*, Vigna 2016). */
+static uint64_t rng_state = 0x9e3779b97f4a7c15u;
+static double rng_unit(void)
+{
+    rng_state ^= rng_state >> 12;
+    rng_state ^= rng_state << 25;
+    rng_state ^= rng_state >> 27;
+    return (double)((rng_state * 0x2545f4914f6cdd1du) >> 11) * 0x1p-53;
+}
+
+/* A coordinate of test case i: uniform in ever wider ranges (1 to 2^52,
+ * so past the fast floor's 1e15), integers, halves and their neighbours
+ * (cell faces), signed zeros and tiny values. */
+static double path_coord(int i)
+{
+    double u = 2.0 * rng_unit() - 1.0;
+    double scale = ldexp(1.0, i % 53);
+    switch (i % 7) {
+    case 0:
+        return u * 4.0;
+    case 1:
+        return u * scale;
+    case 2:
+        return floor(u * scale);
+    case 3:
+        return nextafter(floor(u * scale), u > 0 ? INFINITY : -INFINITY);
+    case 4:
+        return floor(u * 64.0) + 0.5;
+    case 5:
+        return u < 0 ? -0.0 : ldexp(u, -1000);
+    default:
+        return nextafter(floor(u * 10000.0), -INFINITY);
+    }
+}
+
+static bool same_bits(const void *a, const void *b, size_t n)
+{
+    return memcmp(a, b, n) == 0;
+}
+
+/* The SIMD path (where the processor has one) against the portable code:
+ * every bit of the noise, the vector noise and the turbulence equal at
+ * 30,000 seeded points and special values. */
+static void test_paths(void)
+{
+    static const Turbulence turbs[4] = {{{1, 1, 1}, 6, 0.5, 2.0},
+                                        {{0.65, 0.65, 0.65}, 6, 0.7, 2.0},
+                                        {{0.6, 0.3, 0.9}, 5, 0.6, 2.2},
+                                        {{1, 2, 3}, 1, 0.25, 3.0}};
+    int bad_n = 0, bad_v = 0, bad_t = 0;
+    for (int i = 0; i < 30000; i++) {
+        Vec3 p = v3(path_coord(i), path_coord(i + 1), path_coord(i + 3));
+        if (i % 1000 == 999) /* infinities and NaN go to libm's floor */
+            p.y = i % 2000 == 999 ? INFINITY : NAN;
+        double a = pattern_noise(p), b = pattern_noise_portable(p);
+        bad_n += !same_bits(&a, &b, sizeof a);
+        Vec3 va = pattern_noise_vector(p), vb = pattern_noise_vector_portable(p);
+        bad_v += !same_bits(&va, &vb, sizeof va);
+        const Turbulence *t = &turbs[i % 4];
+        Vec3 ta = pattern_turbulence(t, p), tb = pattern_turbulence_portable(t, p);
+        bad_t += !same_bits(&ta, &tb, sizeof ta);
+    }
+    printf("  SIMD path %s: %d noise, %d vector noise, %d turbulence values differ\n",
+           pattern_noise_simd() ? "on" : "off (nothing to compare)", bad_n, bad_v, bad_t);
+    check(bad_n == 0, "SIMD noise bit-identical to the portable code");
+    check(bad_v == 0, "SIMD vector noise bit-identical to the portable code");
+    check(bad_t == 0, "SIMD turbulence bit-identical to the portable code");
+}
+
 int main(void)
 {
     test_scalar();
     test_vector();
     test_structure();
+    test_paths();
     printf("test_noise: %d checks, %d failures\n", checks, failures);
     return failures ? 1 : 0;
 }
