@@ -1,30 +1,55 @@
-/* bvh.c — render stage (acceleration): BVH queries.  Nearest hit with
- * ordered traversal (the child on the side the ray comes from first, by
- * the sign of the ray direction along the node's split axis), any-hit
- * segment traversal for shadow feelers, and the plain list used for small
- * scenes.  The tree is built in bvh_build.c. */
+/* bvh.c — render stage (acceleration): BVH queries.  Nearest hit and
+ * any-hit segment traversal (shadow feelers) of the 4-wide tree, whose
+ * node's four child boxes are tested at once (accel/box4.h: SSE2, or the
+ * same float operations in C) and whose children are taken in the binary
+ * tree's order (at each split the side the ray comes from first, by the
+ * sign of its direction along the split axis: bvh.h's BvhNode.order); the
+ * plain list used for small scenes; shaft lists.  The tree is built in
+ * bvh_build.c. */
 #include "accel/bvh.h"
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
 
+#include "accel/box4.h"
 #include "math/raybox.h"
 #include "shapes/shapes.h"
 #include "util/alloc.h"
 
-/* Deepest traversal stack.  The tree is at most 96 + 32 levels deep
- * (bvh_build.c: median splits from depth 96 on halve the count), and
- * traversal down a depth-d path holds at most d + 1 entries. */
-#define BVH_STACK 160
+/* Deepest traversal stack.  The binary tree the nodes collapse is at most
+ * 96 + 32 levels deep (bvh_build.c: median splits from depth 96 on halve
+ * the count), so a path has at most 128 nodes, and traversal down it holds
+ * at most 3 entries a node (the children met but one) and the root. */
+#define BVH_STACK (3 * 128 + 1)
 
-/* Does the segment (t0, t1) of the ray meet the node's box?  (The test is
- * math/raybox.h's, shared with CSG, meshes and patches.) */
-static inline bool slab_hit(const BvhNode *n, const RayBox *p, double t0, double t1,
-                            BvhCounts *c)
+/* One stack entry: a child reference (bvh.h: node index or leaf) and
+ * where the ray enters its box. */
+typedef struct StackEntry {
+    uint32_t ref;
+    float t0;
+} StackEntry;
+
+/* The index of the one bit set in a mask of BVH_WIDTH bits. */
+static inline unsigned ctz4(unsigned m)
 {
-    c->box_tests++;
-    return raybox_hit_f(p, n->b6, t0, t1);
+    return m & 1u ? 0u : m & 2u ? 1u : m & 4u ? 2u : 3u;
+}
+
+/* Push node n's children of `mask` (box4_hit's) so that they pop in the
+ * visiting order of the ray's octant (bvh.h: BvhNode.order). */
+static inline int push_children(StackEntry *stack, int sp, const BvhNode *n, unsigned oct,
+                                unsigned mask, const float t0[BVH_WIDTH])
+{
+    unsigned perm = (unsigned)(n->order >> (8 * oct)) & 0xffu;
+    for (int i = BVH_WIDTH - 1; i >= 0; i--) {
+        unsigned k = (perm >> (2 * i)) & 3u;
+        if (mask & (1u << k)) {
+            stack[sp].ref = n->child[k];
+            stack[sp++].t0 = t0[k];
+        }
+    }
+    return sp;
 }
 
 /* A BBox's six numbers in the order math/raybox.h reads a box (lo x y z,
@@ -196,40 +221,46 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
             near_try(&s, o, (uint32_t)i);
         }
     } else if (b->n_nodes > 0) {
-        RayBox p = raybox_pre(r->o, r->d);
-        uint32_t stack[BVH_STACK];
+        Box4Ray r4;
+        box4_ray(&r4, r->o, r->d, b->root_lo, b->root_hi, b->far_lo, b->far_hi);
+        box4_segment(&r4, tmin, s.best);
+        float cull = box4_beyond(r4.tmax);
+        StackEntry stack[BVH_STACK];
         int sp = 0;
-        if (slab_hit(&b->nodes[0], &p, tmin, s.best, counts))
-            stack[sp++] = 0;
-        /* Every node on the stack met the ray when pushed; it is tested
-         * again when popped only against the (maybe shorter) best t. */
-        while (sp > 0) {
-            const BvhNode *n = &b->nodes[stack[--sp]];
-            for (;;) {
-                if (n->count) {
-                    for (uint32_t i = n->first; i < n->first + n->count; i++)
-                        near_try(&s, b->objs[b->order[i]], b->order[i]);
-                    break;
+        uint32_t ref = 0; /* the root */
+        for (;;) {
+            if (ref & BVH_LEAF) {
+                uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+                double before = s.best;
+                for (uint32_t i = first; i < end; i++)
+                    near_try(&s, b->objs[b->order[i]], b->order[i]);
+                if (s.best != before) {
+                    box4_segment(&r4, tmin, s.best);
+                    cull = box4_beyond(r4.tmax);
                 }
-                /* Children tested here; the near one (by the direction's
-                 * sign on the split axis) is visited next, the far one
-                 * pushed. */
-                int nf = p.near[n->axis] > 2; /* 1: direction negative on the axis */
-                const BvhNode *cn = &b->nodes[n->first + (uint32_t)nf];
-                const BvhNode *cf = &b->nodes[n->first + (uint32_t)(1 - nf)];
-                bool hn = slab_hit(cn, &p, tmin, s.best, counts),
-                     hf = slab_hit(cf, &p, tmin, s.best, counts);
-                if (hn && hf)
-                    stack[sp++] = n->first + (uint32_t)(1 - nf);
-                if (hn)
-                    n = cn;
-                else if (hf)
-                    n = cf;
-                else
-                    break;
+            } else {
+                const BvhNode *n = &b->nodes[ref];
+                float t0[BVH_WIDTH];
+                counts->box_tests += n->n_child;
+                unsigned mask = box4_hit(n, &r4, t0);
+                if (mask) {
+                    if (!(mask & (mask - 1))) { /* one child met: go down */
+                        ref = n->child[ctz4(mask)];
+                        continue;
+                    }
+                    /* The nearest goes down, the others wait on the stack. */
+                    sp = push_children(stack, sp, n, r4.oct, mask, t0);
+                    ref = stack[--sp].ref;
+                    continue;
+                }
             }
-            while (sp > 0 && !slab_hit(&b->nodes[stack[sp - 1]], &p, tmin, s.best, counts))
+            /* Every entry met the ray when pushed; it is dropped now if it
+             * starts beyond the (maybe shorter) best t. */
+            while (sp > 0 && stack[sp - 1].t0 > cull)
                 sp--;
+            if (sp == 0)
+                break;
+            ref = stack[--sp].ref;
         }
     }
     hitlist_free(&s.hl);
@@ -265,27 +296,31 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
         }
         return false;
     }
-    p = raybox_pre(r->o, r->d);
     if (b->n_nodes == 0)
         return false;
-    uint32_t stack[BVH_STACK];
+    Box4Ray r4;
+    box4_ray(&r4, r->o, r->d, b->root_lo, b->root_hi, b->far_lo, b->far_hi);
+    box4_segment(&r4, tmin, tmax);
+    StackEntry stack[BVH_STACK];
     int sp = 0;
-    stack[sp++] = 0;
+    stack[sp++] = (StackEntry){0, r4.tmin};
     while (sp > 0) {
-        const BvhNode *n = &b->nodes[stack[--sp]];
-        if (!slab_hit(n, &p, tmin, tmax, counts))
-            continue;
-        if (n->count) {
-            for (uint32_t i = n->first; i < n->first + n->count; i++) {
+        uint32_t ref = stack[--sp].ref;
+        if (ref & BVH_LEAF) {
+            uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+            for (uint32_t i = first; i < end; i++) {
                 const Object *o = b->objs[b->order[i]];
                 if (!(o->flags & skip_flags) && visit(ctx, o))
                     return true;
             }
-        } else {
-            int nf = p.near[n->axis] > 2; /* 1: direction negative on the axis */
-            stack[sp++] = n->first + (uint32_t)(1 - nf);
-            stack[sp++] = n->first + (uint32_t)nf;
+            continue;
         }
+        const BvhNode *n = &b->nodes[ref];
+        float t0[BVH_WIDTH];
+        counts->box_tests += n->n_child;
+        unsigned mask = box4_hit(n, &r4, t0);
+        if (mask)
+            sp = push_children(stack, sp, n, r4.oct, mask, t0);
     }
     return false;
 }
@@ -453,6 +488,21 @@ static bool shaft_object(const BvhShaft *s, const Object *o, const double lo[3],
     return shaft_box(s, lo, hi);
 }
 
+/* The slots of mask in the order a ray of octant oct visits node nd's
+ * children, packed 3 bits each (first in the low bits, 4 ends the list). */
+static unsigned kept_order(const BvhNode *nd, unsigned oct, unsigned mask)
+{
+    unsigned perm = (unsigned)(nd->order >> (8 * oct)) & 0xffu, seq = 0, sh = 0;
+    for (int i = 0; i < BVH_WIDTH; i++) {
+        unsigned k = (perm >> (2 * i)) & 3u;
+        if (mask & (1u << k)) {
+            seq |= k << sh;
+            sh += 3;
+        }
+    }
+    return seq | 4u << sh;
+}
+
 /* Can object o's crossings change a feeler's light other than by stopping
  * it (so the order among several such objects matters)? */
 static bool shaft_filters(const Object *o)
@@ -502,20 +552,35 @@ bool bvh_shaft_list(const Bvh *b, const BvhShaft *s, unsigned skip_flags, BvhSha
     int sign[3];
     for (int a = 0; a < 3; a++)
         sign[a] = s->lo[a] >= s->p[a] ? 1 : s->hi[a] < s->p[a] ? -1 : 0;
+    /* The octants of the feelers: oct0 with any of the bits of `either`. */
+    unsigned oct0 = 0, either = 0;
+    for (int a = 0; a < 3; a++) {
+        oct0 |= (unsigned)(sign[a] < 0) << a;
+        either |= (unsigned)(sign[a] == 0) << a;
+    }
     bool mixed = false;
     if (b->n_nodes > 0) {
-        uint32_t stack[BVH_STACK];
+        /* Entries: (node, slot) of a leaf child met, or (node, -1): an
+         * inner node whose children are still to be tested.  Children are
+         * pushed in reverse order, so the leaves are listed in
+         * bvh_segment's order. */
+        struct {
+            uint32_t node;
+            int slot;
+        } stack[BVH_STACK];
         int sp = 0;
-        stack[sp++] = 0;
+        stack[sp].node = 0;
+        stack[sp++].slot = -1;
         while (sp > 0) {
-            const BvhNode *nd = &b->nodes[stack[--sp]];
-            const double lo[3] = {nd->b[0][0], nd->b[0][1], nd->b[0][2]};
-            const double hi[3] = {nd->b[1][0], nd->b[1][1], nd->b[1][2]};
-            if (!shaft_box(s, lo, hi))
-                continue;
-            if (nd->count) {
-                BBox w = {v3(lo[0], lo[1], lo[2]), v3(hi[0], hi[1], hi[2])};
-                for (uint32_t i = nd->first; i < nd->first + nd->count; i++) {
+            sp--;
+            const BvhNode *nd = &b->nodes[stack[sp].node];
+            int slot = stack[sp].slot;
+            if (slot >= 0) {
+                uint32_t ref = nd->child[slot];
+                uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+                BBox w = {v3(nd->box[0][slot], nd->box[2][slot], nd->box[4][slot]),
+                          v3(nd->box[1][slot], nd->box[3][slot], nd->box[5][slot])};
+                for (uint32_t i = first; i < end; i++) {
                     Object *o = b->objs[b->order[i]];
                     if (o->flags & skip_flags)
                         continue;
@@ -525,12 +590,36 @@ bool bvh_shaft_list(const Bvh *b, const BvhShaft *s, unsigned skip_flags, BvhSha
                     out->objs[n] = o;
                     out->boxes[n++] = w;
                 }
-            } else {
-                /* bvh_segment's order: the near child first. */
-                int near = sign[nd->axis] < 0;
-                mixed |= sign[nd->axis] == 0;
-                stack[sp++] = nd->first + (uint32_t)(1 - near);
-                stack[sp++] = nd->first + (uint32_t)near;
+                continue;
+            }
+            unsigned mask = 0;
+            for (int k = 0; k < nd->n_child; k++) {
+                const double lo[3] = {nd->box[0][k], nd->box[2][k], nd->box[4][k]};
+                const double hi[3] = {nd->box[1][k], nd->box[3][k], nd->box[5][k]};
+                if (shaft_box(s, lo, hi))
+                    mask |= 1u << k;
+            }
+            if (!mask)
+                continue;
+            /* bvh_segment's order is the octant's.  Feelers that run both
+             * ways along an axis of the node's splits may take its children
+             * in another order: `mixed` when they do for the children met. */
+            unsigned seq0 = kept_order(nd, oct0, mask);
+            for (unsigned o = either; o; o = (o - 1) & either)
+                mixed |= kept_order(nd, oct0 ^ o, mask) != seq0;
+            unsigned perm = (unsigned)(nd->order >> (8 * oct0)) & 0xffu;
+            uint32_t self = (uint32_t)(nd - b->nodes);
+            for (int i = BVH_WIDTH - 1; i >= 0; i--) {
+                unsigned k = (perm >> (2 * i)) & 3u;
+                if (!(mask & (1u << k)))
+                    continue;
+                if (nd->child[k] & BVH_LEAF) {
+                    stack[sp].node = self;
+                    stack[sp++].slot = (int)k;
+                } else {
+                    stack[sp].node = nd->child[k];
+                    stack[sp++].slot = -1;
+                }
             }
         }
     }
@@ -542,7 +631,7 @@ bool bvh_shaft_list(const Bvh *b, const BvhShaft *s, unsigned skip_flags, BvhSha
 
 size_t bvh_bytes(const Bvh *b)
 {
-    return (size_t)b->n_nodes * sizeof(BvhNode) +
+    return (size_t)b->n_nodes * sizeof(BvhNode) + (b->nodes_mem ? 64 : 0) +
            (size_t)(b->flat ? 0 : b->n_prims) * sizeof(uint32_t) +
            (size_t)b->n_unbounded * (sizeof(Object *) + sizeof(uint32_t)) +
            (size_t)(b->boxes ? b->n_prims : 0) * sizeof(BBox);
@@ -550,7 +639,7 @@ size_t bvh_bytes(const Bvh *b)
 
 void bvh_free(Bvh *b)
 {
-    pt_free(b->nodes);
+    pt_free(b->nodes_mem);
     pt_big_free(b->order);
     pt_free(b->boxes);
     pt_free(b->unbounded);

@@ -22,26 +22,44 @@
 /* Most objects in one leaf; the SAH may make smaller leaves. */
 #define BVH_MAX_LEAF 4
 
-/* One node of the flattened tree, 32 bytes.  Boxes are stored in float,
- * rounded outward, as b[0] = lo and b[1] = hi.  An inner node (count == 0)
- * has its two children at nodes[first] and nodes[first + 1], split along
- * `axis` (child 0 holds the lower centroids); a leaf holds prims
- * [first, first + count). */
+/* Children of one node of the tree. */
+#define BVH_WIDTH 4
+
+/* One node of the flattened 4-wide tree, 128 bytes (two cache lines;
+ * nodes start on a 64-byte boundary).  box[2a][k] and box[2a + 1][k] are
+ * child k's lo and hi on axis a, float, rounded outward, so one SIMD test
+ * reads the four children's planes of an axis at once (accel/box4.h).  An
+ * unused slot has the empty box (lo +inf, hi -inf), which no ray meets.
+ * child[k] is an inner node's index, or (BVH_LEAF set) a leaf: prims
+ * order[first, first + count) with first = child & BVH_LEAF_FIRST and
+ * count = 1 + (child >> 28 & 7).
+ *
+ * The node is the collapse of up to three splits of the binary SAH tree
+ * (bvh_build.c), and its children are visited in that tree's order: at
+ * each split the child on the side the ray comes from first, by the sign
+ * of the direction along the split's axis.  Byte `oct` of `order` lists
+ * the four slots in that order (two bits each, first in the low bits) for
+ * a ray of octant oct (bit a set: the direction's sign bit on axis a). */
 typedef struct BvhNode {
-    union {
-        float b[2][3];
-        float b6[6]; /* the same six numbers, as math/raybox.h reads a box */
-    };
-    uint32_t first;
-    uint16_t count;
-    uint16_t axis;
+    float box[6][BVH_WIDTH];
+    uint32_t child[BVH_WIDTH];
+    uint64_t order;
+    uint8_t n_child; /* used slots (the first n_child) */
+    uint8_t pad_[7];
 } BvhNode;
+
+#define BVH_LEAF 0x80000000u
+#define BVH_LEAF_FIRST 0x0fffffffu
+/* Most bounded objects a tree can index (28 bits of a leaf's first prim;
+ * 2^28 objects would take some 40 GB of scene). */
+#define BVH_MAX_PRIMS ((int)BVH_LEAF_FIRST)
 
 /* Leaves hold no object pointers: a leaf's prims are order[first ..
  * first + count), scene indices into objs (4 bytes a primitive instead of
  * 12; the index is also what breaks ties). */
 typedef struct Bvh {
-    BvhNode *nodes;
+    BvhNode *nodes; /* 64-byte aligned, inside nodes_mem */
+    void *nodes_mem;
     int n_nodes;
     Object *const *objs;  /* the scene's objects (not owned) */
     uint32_t *order;      /* bounded objects' scene indices in leaf order (NULL when flat) */
@@ -51,6 +69,10 @@ typedef struct Bvh {
     int n_unbounded;
     bool flat; /* no tree: objs[0 .. n_prims) is tested in order */
     BBox *boxes; /* flat only: world box of each prim (infinite if unbounded) */
+    double root_lo[3], root_hi[3]; /* tree only: the box of all its nodes */
+    /* Tree only: origins outside this box are moved to the root box
+     * before the float box tests (accel/box4.h: box4_ray). */
+    double far_lo[3], far_hi[3];
 } Bvh;
 
 /* BVH_AUTO: a tree from BVH_MIN_OBJECTS bounded objects on, else a list;

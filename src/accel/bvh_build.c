@@ -3,10 +3,18 @@
  * hierarchies" (IEEE Symposium on Interactive Ray Tracing 2007): at each
  * node the centroids are binned along all three axes, the split plane with
  * the least surface area cost among the bin boundaries is taken, and the
- * object references are partitioned in place.  Children are allocated in
- * pairs from an atomic counter, so subtrees build in parallel (one thread
- * per top subtree) into one flat node array. */
+ * object references are partitioned in place.  The binary splits are
+ * grouped into 4-wide nodes as they are made (each node takes up to three
+ * splits, the largest box split first; Wald, Benthin and Boulos, "Getting
+ * rid of packets: efficient SIMD single-ray traversal using multi-branching
+ * BVHs", IEEE RT 2008, collapse a binary tree the same way), so the binary
+ * tree is never stored: the splits, hence the leaves and their order, are
+ * those the binary build made.  A node's inner children are allocated
+ * together from an atomic counter, so subtrees build in parallel (threads
+ * for the top nodes' children) into one flat node array. */
 #include "accel/bvh.h"
+
+#include "accel/box4.h"
 
 #include <float.h>
 #include <math.h>
@@ -36,8 +44,9 @@
 #define BVH_COST_OBJ 2.0
 
 /* From this depth on nodes are split at the median (count halves), so the
- * tree never outgrows the traversal stack (bvh.c, 128 entries) whatever
- * the SAH would choose for a pathological distribution. */
+ * binary tree is at most 128 levels deep and never outgrows the traversal
+ * stack (bvh.c: BVH_STACK) whatever the SAH would choose for a
+ * pathological distribution. */
 #define BVH_MEDIAN_DEPTH 96
 
 /* A subtree with fewer references than this is built on the calling
@@ -68,6 +77,21 @@ typedef struct PrimRef {
  * pages shared with a neighbouring range, kept until the end, are noise.) */
 #define BVH_RELEASE_REFS 8192
 
+/* Origins farther than this many root-box sizes from the tree's box are
+ * moved to it before the float box tests (accel/box4.h). */
+#define BVH_FAR 64.0
+
+/* Alignment of the node array: a node is two whole cache lines. */
+#define BVH_NODE_ALIGN 64
+
+/* The first BVH_NODE_ALIGN boundary in block m (allocated
+ * BVH_NODE_ALIGN bytes larger than the nodes need). */
+static BvhNode *nodes_align(void *m)
+{
+    uintptr_t a = ((uintptr_t)m + BVH_NODE_ALIGN - 1) & ~(uintptr_t)(BVH_NODE_ALIGN - 1);
+    return (BvhNode *)a;
+}
+
 typedef struct Build {
     BvhNode *nodes;
     atomic_uint used;
@@ -78,17 +102,9 @@ typedef struct Build {
 } Build;
 
 
-static float round_down(double v)
-{
-    float f = (float)v;
-    return (double)f > v ? nextafterf(f, -INFINITY) : f;
-}
-
-static float round_up(double v)
-{
-    float f = (float)v;
-    return (double)f < v ? nextafterf(f, INFINITY) : f;
-}
+/* Outward rounding to float (box4.h's, shared with the traversal). */
+static float round_down(double v) { return box4_down(v); }
+static float round_up(double v) { return box4_up(v); }
 
 static double half_area(const float lo[3], const float hi[3])
 {
@@ -199,24 +215,6 @@ static inline void bins_of(const Binning *bn, F4 lo, F4 hi, int32_t k[4])
     F4 t = f4_mul(f4_sub(f4_add(lo, hi), bn->cmin), bn->scale);
     t = f4_min(f4_max(t, f4_set1(0.0f)), bn->top);
     f4_trunc(t, k);
-}
-
-typedef struct Job {
-    Build *bd;
-    uint32_t node, lo, hi;
-    const struct Range *rg;
-    int depth;
-    uint32_t parent_n;
-} Job;
-
-static void build_sub(Build *bd, uint32_t node, uint32_t lo, uint32_t hi,
-                      const struct Range *rg, int depth, uint32_t parent_n);
-
-static void *job_main(void *arg)
-{
-    Job *j = arg;
-    build_sub(j->bd, j->node, j->lo, j->hi, j->rg, j->depth, j->parent_n);
-    return NULL;
 }
 
 /* Set up the binning of a node with centroid bounds cen and nbins bins:
@@ -340,22 +338,19 @@ static double sah_split(const Build *bd, uint32_t lo, uint32_t hi, const Binning
     return best;
 }
 
-/* Build the subtree of node `node` over ref[lo, hi), whose bounds are rg
- * (computed by the parent's partition pass, so each level reads the
- * references twice: binning and partitioning). */
-static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const Range *rg,
-                       int depth)
+/* Decide whether ref[lo, hi) (bounds rg, at depth `depth` of the binary
+ * tree) is a leaf; if not, partition it: ref[lo, *mid) and ref[*mid, hi)
+ * are the two sides (bounds sub[0] and sub[1]), split along *axis (side 0
+ * holds the lower centroids).  Returns false for a leaf.  (Each level
+ * reads the references twice: binning and partitioning; the sides' bounds
+ * come from the partition pass.) */
+static bool split_range(Build *bd, uint32_t lo, uint32_t hi, const Range *rg, int depth,
+                        uint32_t *mid_out, Range sub[2], int *axis_out)
 {
-    BvhNode *nd = &bd->nodes[node];
     uint32_t n = hi - lo;
     float blo[4], bhi[4];
     f4_store(blo, rg->box.lo);
     f4_store(bhi, rg->box.hi);
-    memcpy(nd->b[0], blo, sizeof nd->b[0]);
-    memcpy(nd->b[1], bhi, sizeof nd->b[1]);
-    nd->first = lo;
-    nd->count = (uint16_t)n;
-    nd->axis = 0;
     /* Objects dearer than a sphere (cone, torus, CSG, mesh...) end in leaves
      * of their own, so the leaf box is the object's box and a ray missing it
      * never pays for the object's test (a list of four cones was tested
@@ -365,7 +360,7 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
         for (uint32_t i = lo; i < hi && !costly; i++)
             costly = (bd->ref[i].idx & REF_COSTLY) != 0;
     if (n <= BVH_TRIVIAL_LEAF && !(costly && n > 1))
-        return;
+        return false;
     Binning bn;
     binning_init(&bn, &rg->cen, n < 4 * (BVH_BINS - 4) ? 4 + (int)n / 4 : BVH_BINS);
     int axis = -1, split = 0;
@@ -377,10 +372,9 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
     if (n <= BVH_MAX_LEAF && !costly) {
         double sc = axis < 0 ? INFINITY : BVH_COST_NODE + BVH_COST_OBJ * cost / fmax(area, DBL_MIN);
         if (!(area > 0.0) || n * BVH_COST_OBJ <= sc)
-            return; /* a leaf */
+            return false;
     }
 
-    Range sub[2];
     range_empty(&sub[0]);
     range_empty(&sub[1]);
     uint32_t mid;
@@ -420,21 +414,9 @@ static void build_node(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const
         for (uint32_t i = lo; i < hi; i++)
             range_add(&sub[i >= mid], ref_lo(&bd->ref[i]), ref_hi(&bd->ref[i]));
     }
-    uint32_t c = atomic_fetch_add(&bd->used, 2);
-    nd->first = c;
-    nd->count = 0;
-    nd->axis = (uint16_t)axis;
-    if (depth < bd->spawn_depth && n >= BVH_PARALLEL_MIN) {
-        pthread_t tid;
-        Job j = {bd, c + 1, mid, hi, &sub[1], depth + 1, n};
-        if (pthread_create(&tid, NULL, job_main, &j) == 0) {
-            build_sub(bd, c, lo, mid, &sub[0], depth + 1, n);
-            pthread_join(tid, NULL);
-            return;
-        }
-    }
-    build_sub(bd, c, lo, mid, &sub[0], depth + 1, n);
-    build_sub(bd, c + 1, mid, hi, &sub[1], depth + 1, n);
+    *mid_out = mid;
+    *axis_out = axis;
+    return true;
 }
 
 /* The subtree over ref[lo, hi) is built: write its scene indices to the
@@ -453,16 +435,250 @@ static void refs_release(Build *bd, uint32_t lo, uint32_t hi)
 #endif
 }
 
-/* build_node, then, for a subtree at most BVH_RELEASE_REFS large whose
- * parent (of parent_n references; the root's is UINT32_MAX) is larger,
- * release its references.  Every reference is in exactly one such subtree,
- * as every node of more than BVH_MAX_LEAF references is split. */
-static void build_sub(Build *bd, uint32_t node, uint32_t lo, uint32_t hi, const Range *rg,
-                      int depth, uint32_t parent_n)
+/* One part of a node under construction: a range of references that is
+ * a child slot of the node, or (PART_SPLIT) already split into two sides
+ * that will start a child node of its own. */
+typedef enum PartState { PART_OPEN, PART_LEAF, PART_SPLIT } PartState;
+typedef struct Part {
+    uint32_t lo, hi;
+    Range rg;
+    int depth; /* in the binary tree */
+    PartState state;
+    uint32_t mid; /* PART_SPLIT: the sides, their bounds and axis */
+    Range sub[2];
+    int axis;
+    int shape; /* its entry in the node's NodeShape */
+} Part;
+
+/* The binary splits a node collapses (at most BVH_WIDTH - 1), as a small
+ * tree: entry 0 is the root; an entry with axis >= 0 is a split with
+ * children kid[0] (lower side) and kid[1], one with axis < 0 is child
+ * slot `slot`. */
+typedef struct NodeShape {
+    struct {
+        int axis, kid[2], slot;
+    } e[2 * BVH_WIDTH - 1];
+    int n;
+} NodeShape;
+
+/* The slots in the order a ray of octant oct visits them (the side it
+ * comes from first at each split), into seq; returns how many. */
+static int shape_order(const NodeShape *sh, unsigned oct, int seq[BVH_WIDTH])
 {
-    build_node(bd, node, lo, hi, rg, depth);
-    if (hi - lo <= BVH_RELEASE_REFS && parent_n > BVH_RELEASE_REFS)
-        refs_release(bd, lo, hi);
+    int stack[BVH_WIDTH], sp = 0, n = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        int i = stack[--sp];
+        if (sh->e[i].axis < 0) {
+            seq[n++] = sh->e[i].slot;
+            continue;
+        }
+        int first = (oct >> sh->e[i].axis) & 1;
+        stack[sp++] = sh->e[i].kid[1 - first];
+        stack[sp++] = sh->e[i].kid[first];
+    }
+    return n;
+}
+
+/* Ranges whose references a node hands back once they are built (see
+ * BVH_RELEASE_REFS): each split of a part of more than BVH_RELEASE_REFS
+ * references makes at most two. */
+typedef struct Releases {
+    uint32_t lo[2 * BVH_WIDTH], hi[2 * BVH_WIDTH];
+    bool done[2 * BVH_WIDTH];
+    int n;
+} Releases;
+
+/* Hand back every release range that ends at or before `upto` (its
+ * references are built: the parts are built in reference order). */
+static void releases_upto(Build *bd, Releases *rel, uint32_t upto)
+{
+    for (int r = 0; r < rel->n; r++)
+        if (!rel->done[r] && rel->hi[r] <= upto) {
+            refs_release(bd, rel->lo[r], rel->hi[r]);
+            rel->done[r] = true;
+        }
+}
+
+static void build_node4(Build *bd, uint32_t node, const Part *start);
+
+typedef struct Job {
+    Build *bd;
+    uint32_t node[BVH_WIDTH];
+    const Part *part[BVH_WIDTH];
+    int n;
+} Job;
+
+static void *job_main(void *arg)
+{
+    Job *j = arg;
+    for (int k = 0; k < j->n; k++)
+        build_node4(j->bd, j->node[k], j->part[k]);
+    return NULL;
+}
+
+/* Replace split part i of p[0..*np) by its two sides (open parts, in
+ * reference order), recording the split in sh and the sides that must be
+ * handed back in rel. */
+static void part_expand(Part *p, int *np, int i, NodeShape *sh, Releases *rel)
+{
+    Part s = p[i]; /* p[i] and p[i + 1] are overwritten below */
+    for (int k = *np - 1; k > i; k--)
+        p[k + 1] = p[k];
+    (*np)++;
+    uint32_t bounds[3] = {s.lo, s.mid, s.hi};
+    int e = s.shape;
+    sh->e[e].axis = s.axis;
+    for (int side = 0; side < 2; side++) {
+        Part *c = &p[i + side];
+        /* Field by field: a compound literal would clear sub[] too. */
+        c->lo = bounds[side];
+        c->hi = bounds[side + 1];
+        c->rg = s.sub[side];
+        c->depth = s.depth + 1;
+        c->state = PART_OPEN;
+        c->shape = sh->n;
+        sh->e[e].kid[side] = sh->n;
+        sh->e[sh->n].axis = -1;
+        sh->n++;
+        if (s.hi - s.lo > BVH_RELEASE_REFS && c->hi - c->lo <= BVH_RELEASE_REFS) {
+            rel->lo[rel->n] = c->lo;
+            rel->hi[rel->n] = c->hi;
+            rel->done[rel->n++] = false;
+        }
+    }
+}
+
+/* Decide open part p: a leaf, or split (its sides kept in it). */
+static void part_decide(Build *bd, Part *p)
+{
+    p->state = split_range(bd, p->lo, p->hi, &p->rg, p->depth, &p->mid, p->sub, &p->axis)
+                   ? PART_SPLIT
+                   : PART_LEAF;
+}
+
+/* Build node `node` from part `start` (open: decided here; split: its
+ * two sides are the node's first two parts) and its subtree.  The node's
+ * parts are split further, the largest box first (as Embree's BVH4 from a
+ * binary builder does), until there are BVH_WIDTH of them or only leaves
+ * are left; then every part still open is decided, and each split one
+ * becomes a child node. */
+static void build_node4(Build *bd, uint32_t node, const Part *start)
+{
+    Part p[BVH_WIDTH + 1];
+    NodeShape sh = {.n = 1};
+    sh.e[0].axis = -1;
+    Releases rel = {.n = 0};
+    int np = 1;
+    p[0] = *start;
+    p[0].shape = 0;
+    if (p[0].state == PART_OPEN)
+        part_decide(bd, &p[0]);
+    uint32_t top_mid = p[0].mid; /* the first split (when there is one) */
+    if (p[0].state == PART_SPLIT)
+        part_expand(p, &np, 0, &sh, &rel);
+    while (np < BVH_WIDTH) {
+        int best = -1;
+        double area = -1.0;
+        for (int k = 0; k < np; k++) {
+            if (p[k].state != PART_OPEN)
+                continue;
+            double a = box4_half_area(&p[k].rg.box);
+            if (a > area) {
+                area = a;
+                best = k;
+            }
+        }
+        if (best < 0)
+            break;
+        part_decide(bd, &p[best]);
+        if (p[best].state == PART_SPLIT)
+            part_expand(p, &np, best, &sh, &rel);
+    }
+    for (int k = 0; k < np; k++)
+        if (p[k].state == PART_OPEN)
+            part_decide(bd, &p[k]);
+
+    BvhNode *nd = &bd->nodes[node];
+    int n_inner = 0;
+    for (int k = 0; k < np; k++)
+        n_inner += p[k].state == PART_SPLIT;
+    uint32_t c = n_inner ? atomic_fetch_add(&bd->used, (unsigned)n_inner) : 0;
+    uint32_t kid_node[BVH_WIDTH];
+    for (int k = 0; k < BVH_WIDTH; k++) {
+        if (k < np) {
+            float lo[4], hi[4];
+            f4_store(lo, p[k].rg.box.lo);
+            f4_store(hi, p[k].rg.box.hi);
+            for (int a = 0; a < 3; a++) {
+                nd->box[2 * a][k] = lo[a];
+                nd->box[2 * a + 1][k] = hi[a];
+            }
+            if (p[k].state == PART_SPLIT) {
+                kid_node[k] = c++;
+                nd->child[k] = kid_node[k];
+            } else {
+                nd->child[k] = BVH_LEAF | (p[k].hi - p[k].lo - 1) << 28 | p[k].lo;
+            }
+            sh.e[p[k].shape].slot = k;
+        } else {
+            for (int a = 0; a < 3; a++) {
+                nd->box[2 * a][k] = INFINITY;
+                nd->box[2 * a + 1][k] = -INFINITY;
+            }
+            nd->child[k] = 0;
+        }
+    }
+    nd->n_child = (uint8_t)np;
+    nd->order = 0;
+    for (unsigned oct = 0; oct < 8; oct++) {
+        int seq[BVH_WIDTH], n = shape_order(&sh, oct, seq);
+        for (int k = np; k < BVH_WIDTH; k++)
+            seq[n++] = k;
+        uint64_t b = 0;
+        for (int k = 0; k < BVH_WIDTH; k++)
+            b |= (uint64_t)seq[k] << (2 * k);
+        nd->order |= b << (8 * oct);
+    }
+    memset(nd->pad_, 0, sizeof nd->pad_);
+
+    /* The top nodes' children build in parallel: the two sides of the
+     * node's first split on two threads, or each child on its own when
+     * the thread budget allows four. */
+    int d = start->depth;
+    if (d < bd->spawn_depth && start->hi - start->lo >= BVH_PARALLEL_MIN && n_inner > 1) {
+        Job job[BVH_WIDTH];
+        pthread_t tid[BVH_WIDTH];
+        bool started[BVH_WIDTH] = {false};
+        int nj = 0;
+        bool per_child = bd->spawn_depth - d >= 2;
+        for (int k = 0; k < np; k++) {
+            if (p[k].state != PART_SPLIT)
+                continue;
+            int g = per_child ? nj : (p[k].lo >= top_mid);
+            if (g >= nj) {
+                job[g] = (Job){.bd = bd, .n = 0};
+                nj = g + 1;
+            }
+            job[g].node[job[g].n] = kid_node[k];
+            job[g].part[job[g].n++] = &p[k];
+        }
+        for (int g = 1; g < nj; g++)
+            started[g] = pthread_create(&tid[g], NULL, job_main, &job[g]) == 0;
+        for (int g = 0; g < nj; g++)
+            if (!started[g])
+                job_main(&job[g]);
+        for (int g = 1; g < nj; g++)
+            if (started[g])
+                pthread_join(tid[g], NULL);
+        releases_upto(bd, &rel, UINT32_MAX);
+        return;
+    }
+    for (int k = 0; k < np; k++) {
+        if (p[k].state == PART_SPLIT)
+            build_node4(bd, kid_node[k], &p[k]);
+        releases_upto(bd, &rel, p[k].hi);
+    }
 }
 
 /* An object the tree can hold: a finite, non-empty, NaN-free world box.
@@ -625,20 +841,30 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
         pt_big_free(bd.ref);
         return flat_list(b, objs, n);
     }
+    if (nb > BVH_MAX_PRIMS) {
+        pt_big_free(bd.ref);
+        return false;
+    }
     b->objs = objs;
-    b->nodes = pt_malloc((size_t)(2 * nb) * sizeof *b->nodes);
+    /* At most nb + 1 nodes: every node but a lone root has two children or
+     * more, and the leaves hold one object or more.  Pages past the used
+     * nodes are never touched. */
+    size_t cap = (size_t)nb + 1, bytes = cap * sizeof(BvhNode) + BVH_NODE_ALIGN;
+    b->nodes_mem = pt_malloc(bytes);
     b->order = pt_big_calloc((size_t)nb * sizeof *b->order);
     if (nu) {
         b->unbounded = pt_malloc((size_t)nu * sizeof *b->unbounded);
         b->unb_order = pt_malloc((size_t)nu * sizeof *b->unb_order);
     }
+    if (b->nodes_mem) {
+        b->nodes = nodes_align(b->nodes_mem);
+        /* The node array of 10^6 spheres is ~30 MB written once in build
+         * order; its 4 KiB page faults were an eighth of the build's time
+         * on this VM (perf: the first store to each node page). */
+        pt_advise_huge(b->nodes_mem, bytes);
+    }
     bd.nodes = b->nodes;
-    /* The node array of 10^6 spheres is ~38 MB written once in build
-     * order; its 4 KiB page faults were an eighth of the build's time on
-     * this VM (perf: the first store to each node page). */
-    if (b->nodes)
-        pt_advise_huge(b->nodes, (size_t)(2 * nb) * sizeof *b->nodes);
-    if (!b->nodes || !b->order || (nu && (!b->unbounded || !b->unb_order))) {
+    if (!b->nodes_mem || !b->order || (nu && (!b->unbounded || !b->unb_order))) {
         pt_big_free(bd.ref);
         bvh_free(b);
         return false;
@@ -655,12 +881,40 @@ bool bvh_build(Bvh *b, Object *const *objs, int n, int threads, BvhMode mode)
     long pg = sysconf(_SC_PAGESIZE);
     bd.page = pg > 0 ? (size_t)pg : 4096;
     /* Fills b->order (leaf order: scene indices) subtree by subtree. */
-    build_sub(&bd, 0, 0, (uint32_t)nb, &all, 0, UINT32_MAX);
+    Part root = {.lo = 0, .hi = (uint32_t)nb, .rg = all, .depth = 0, .state = PART_OPEN};
+    build_node4(&bd, 0, &root);
+    float rlo[4], rhi[4];
+    f4_store(rlo, all.box.lo);
+    f4_store(rhi, all.box.hi);
+    double ext = 0.0;
+    for (int a = 0; a < 3; a++) {
+        b->root_lo[a] = rlo[a];
+        b->root_hi[a] = rhi[a];
+        ext = fmax(ext, (double)rhi[a] - rlo[a]);
+    }
+    /* An origin within BVH_FAR root sizes of the root box rounds to float
+     * by at most ~2^-24 BVH_FAR of them: below the boxes' own sizes. */
+    for (int a = 0; a < 3; a++) {
+        b->far_lo[a] = rlo[a] - BVH_FAR * ext;
+        b->far_hi[a] = rhi[a] + BVH_FAR * ext;
+    }
+    if ((uint32_t)nb <= BVH_RELEASE_REFS)
+        refs_release(&bd, 0, (uint32_t)nb);
     pt_big_free(bd.ref);
     b->n_nodes = (int)atomic_load(&bd.used);
     b->n_prims = nb;
-    BvhNode *shrunk = pt_realloc(b->nodes, (size_t)b->n_nodes * sizeof *b->nodes);
-    if (shrunk)
-        b->nodes = shrunk;
+    /* Shrink to the nodes used; the copy keeps its place in the block only
+     * if realloc keeps the block's alignment, so the nodes are moved back
+     * to a 64-byte boundary when it did not. */
+    size_t off = (size_t)((char *)b->nodes - (char *)b->nodes_mem);
+    size_t used = (size_t)b->n_nodes * sizeof(BvhNode);
+    void *shrunk = pt_realloc(b->nodes_mem, used + BVH_NODE_ALIGN);
+    if (shrunk) {
+        BvhNode *at = nodes_align(shrunk);
+        if ((char *)at != (char *)shrunk + off)
+            memmove(at, (char *)shrunk + off, used);
+        b->nodes_mem = shrunk;
+        b->nodes = at;
+    }
     return true;
 }

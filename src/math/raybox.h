@@ -1,7 +1,7 @@
 /* raybox.h — math stage: the ray-box slab test, all inline.  One routine
- * for every box test of the tracer: the scene BVH's nodes (float boxes)
- * and its flat list (double boxes), CSG children, mesh BVH nodes and
- * bicubic patch blocks.
+ * for the box tests of the tracer: the scene BVH's flat list (double
+ * boxes), CSG children, mesh BVH nodes and bicubic patch blocks (the scene
+ * BVH's 4-wide nodes have their own float SIMD test, accel/box4.h).
  *
  * The test is conservative: it may report a box the ray only grazes within
  * the slack, never miss a box the segment meets.  Every caller uses it only
