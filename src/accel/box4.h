@@ -37,6 +37,7 @@
 #include <string.h>
 
 #include "accel/bvh.h"
+#include "math/raybox.h"
 #include "math/vec.h"
 
 #if defined(__SSE2__)
@@ -247,6 +248,110 @@ static inline unsigned box4_hit(const BvhNode *n, const Box4Ray *r, float t0[BVH
 static inline float box4_beyond(float thi)
 {
     return thi + 4.0f * BOX4_SLACK * fabsf(thi);
+}
+
+/* The double-precision variant, for small trees (bvh.c: BVH_DOUBLE_NODES),
+ * whose few node tests per query do not amortise box4_ray's setup (about
+ * 150 instructions: the float origin's rounding bounds, the far-origin
+ * move, the outward rounding of the segment): the four children's float
+ * planes are widened to double (exactly) and tested as math/raybox.h's
+ * raybox_span does, in the same operations and order (the slab distances
+ * (plane - o) * (1/d), the NaN-keeping max/min, raybox_meet's slack
+ * RAYBOX_SLACK), two children per SSE2 register.  The origin is used as it
+ * is, so nothing but 1/d needs preparing.  Checked exactly in
+ * tests/cgal/exact_box4.cpp alongside box4_hit. */
+typedef struct Box4RayD {
+#if BOX4_SSE
+    __m128d o2[3], inv2[3];
+#else
+    double o[3], inv[3];
+#endif
+    int near[3], far[3]; /* rows of BvhNode.box holding axis a's near and far planes */
+    unsigned oct;        /* bit a: the direction's sign bit on axis a */
+} Box4RayD;
+
+/* Contract: fill r for the ray o + t d (any doubles), as raybox_pre does
+ * (1/d keeps the sign of a zero component). */
+static inline void box4d_ray(Box4RayD *r, Vec3 o, Vec3 d)
+{
+    const double od[3] = {o.x, o.y, o.z}, dd[3] = {d.x, d.y, d.z};
+    r->oct = 0;
+    for (int a = 0; a < 3; a++) {
+        double inv = 1.0 / dd[a];
+        int neg = signbit(inv) != 0;
+        r->near[a] = 2 * a + neg;
+        r->far[a] = 2 * a + 1 - neg;
+        r->oct |= (unsigned)neg << a;
+#if BOX4_SSE
+        r->o2[a] = _mm_set1_pd(od[a]);
+        r->inv2[a] = _mm_set1_pd(inv);
+#else
+        r->o[a] = od[a];
+        r->inv[a] = inv;
+#endif
+    }
+}
+
+/* Contract: which of node n's child boxes does the segment [tmin, tmax]
+ * of ray r meet (raybox_span's answer for each)?  Bit k is child k; t0[k]
+ * gets where the ray enters child k's box (at least tmin; only meaningful
+ * for a met child).  Unused slots (empty boxes: every slab distance +inf
+ * or NaN, the near one +inf) are never met. */
+static inline unsigned box4d_hit(const BvhNode *n, const Box4RayD *r, double tmin, double tmax,
+                                 double t0[BVH_WIDTH])
+{
+#if BOX4_SSE
+    __m128d lo0 = _mm_set1_pd(tmin), lo1 = lo0, hi0 = _mm_set1_pd(tmax), hi1 = hi0;
+    for (int a = 0; a < 3; a++) {
+        __m128 pn = _mm_load_ps(n->box[r->near[a]]), pf = _mm_load_ps(n->box[r->far[a]]);
+        __m128d n0 = _mm_cvtps_pd(pn), n1 = _mm_cvtps_pd(_mm_movehl_ps(pn, pn));
+        __m128d f0 = _mm_cvtps_pd(pf), f1 = _mm_cvtps_pd(_mm_movehl_ps(pf, pf));
+        lo0 = _mm_max_pd(_mm_mul_pd(_mm_sub_pd(n0, r->o2[a]), r->inv2[a]), lo0); /* NaN keeps lo */
+        lo1 = _mm_max_pd(_mm_mul_pd(_mm_sub_pd(n1, r->o2[a]), r->inv2[a]), lo1);
+        hi0 = _mm_min_pd(_mm_mul_pd(_mm_sub_pd(f0, r->o2[a]), r->inv2[a]), hi0);
+        hi1 = _mm_min_pd(_mm_mul_pd(_mm_sub_pd(f1, r->o2[a]), r->inv2[a]), hi1);
+    }
+    /* raybox_meet: t0 <= t1 + S (|t0| + |t1|) (which t0 <= t1 implies,
+     * rounding being monotonic), and neither end infinite the wrong way. */
+    const __m128d absmask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+    const __m128d slack = _mm_set1_pd(RAYBOX_SLACK), inf = _mm_set1_pd(INFINITY),
+                  ninf = _mm_set1_pd(-INFINITY);
+    __m128d m0 = _mm_add_pd(_mm_and_pd(lo0, absmask), _mm_and_pd(hi0, absmask));
+    __m128d m1 = _mm_add_pd(_mm_and_pd(lo1, absmask), _mm_and_pd(hi1, absmask));
+    __m128d ok0 = _mm_cmple_pd(lo0, _mm_add_pd(hi0, _mm_mul_pd(m0, slack)));
+    __m128d ok1 = _mm_cmple_pd(lo1, _mm_add_pd(hi1, _mm_mul_pd(m1, slack)));
+    ok0 = _mm_and_pd(_mm_and_pd(ok0, _mm_cmplt_pd(lo0, inf)), _mm_cmpgt_pd(hi0, ninf));
+    ok1 = _mm_and_pd(_mm_and_pd(ok1, _mm_cmplt_pd(lo1, inf)), _mm_cmpgt_pd(hi1, ninf));
+    _mm_storeu_pd(t0, lo0);
+    _mm_storeu_pd(t0 + 2, lo1);
+    return (unsigned)_mm_movemask_pd(ok0) | (unsigned)_mm_movemask_pd(ok1) << 2;
+#else
+    unsigned mask = 0;
+    for (int k = 0; k < BVH_WIDTH; k++) {
+        double lo = tmin, hi = tmax;
+        for (int a = 0; a < 3; a++) {
+            double tn = ((double)n->box[r->near[a]][k] - r->o[a]) * r->inv[a];
+            double tf = ((double)n->box[r->far[a]][k] - r->o[a]) * r->inv[a];
+            lo = tn > lo ? tn : lo; /* a NaN tn keeps lo */
+            hi = tf < hi ? tf : hi;
+        }
+        if (raybox_meet(lo, hi))
+            mask |= 1u << k;
+        t0[k] = lo;
+    }
+    return mask;
+#endif
+}
+
+/* Contract: true only if a box whose entry (box4d_hit's t0, for any
+ * longer segment) is t0 cannot meet the segment ending at thi: box4d_hit
+ * with that segment reports it only if t0 <= t1 + S (|t0| + |t1|) for its
+ * exit t1 <= thi, and t1 + S |t1| grows with t1, so only if
+ * t0 <= thi + S (|t0| + |thi|); twice the slack covers this sum's own
+ * rounding (some 2^-52 relative).  Traversal drops stacked entries so. */
+static inline bool box4d_beyond(double t0, double thi)
+{
+    return t0 > thi + 2.0 * RAYBOX_SLACK * (fabs(t0) + fabs(thi));
 }
 
 #endif /* PT_BOX4_H */

@@ -52,6 +52,34 @@ static inline int push_children(StackEntry *stack, int sp, const BvhNode *n, uns
     return sp;
 }
 
+/* One stack entry of the double-precision traversal (small trees). */
+typedef struct StackEntryD {
+    uint32_t ref;
+    double t0;
+} StackEntryD;
+
+/* push_children for the double-precision traversal. */
+static inline int push_children_d(StackEntryD *stack, int sp, const BvhNode *n, unsigned oct,
+                                  unsigned mask, const double t0[BVH_WIDTH])
+{
+    unsigned perm = (unsigned)(n->order >> (8 * oct)) & 0xffu;
+    for (int i = BVH_WIDTH - 1; i >= 0; i--) {
+        unsigned k = (perm >> (2 * i)) & 3u;
+        if (mask & (1u << k)) {
+            stack[sp].ref = n->child[k];
+            stack[sp++].t0 = t0[k];
+        }
+    }
+    return sp;
+}
+
+/* Trees of at most this many nodes are traversed with the double test
+ * (accel/box4.h: box4d_hit) instead of the float one: its setup is some
+ * 20 instructions against box4_ray's 150, its node test some 45 more than
+ * box4_hit's, and a query of such a tree tests few nodes.  Measured
+ * (callgrind): see the commit introducing it. */
+#define BVH_DOUBLE_NODES 8
+
 /* A BBox's six numbers in the order math/raybox.h reads a box (lo x y z,
  * hi x y z), in place. */
 _Static_assert(sizeof(BBox) == 6 * sizeof(double) && offsetof(BBox, hi) == 3 * sizeof(double),
@@ -190,6 +218,43 @@ static void near_try(Nearest *s, const Object *o, uint32_t order)
     }
 }
 
+/* The tree part of bvh_nearest for a small tree (BVH_DOUBLE_NODES): the
+ * float traversal's order and structure, with the double test. */
+static void near_tree_d(const Bvh *b, Nearest *s, double tmin)
+{
+    Box4RayD r4;
+    box4d_ray(&r4, s->r->o, s->r->d);
+    StackEntryD stack[BVH_STACK];
+    int sp = 0;
+    uint32_t ref = 0; /* the root */
+    for (;;) {
+        if (ref & BVH_LEAF) {
+            uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+            for (uint32_t i = first; i < end; i++)
+                near_try(s, b->objs[b->order[i]], b->order[i]);
+        } else {
+            const BvhNode *n = &b->nodes[ref];
+            double t0[BVH_WIDTH];
+            s->counts->box_tests += n->n_child;
+            unsigned mask = box4d_hit(n, &r4, tmin, s->best, t0);
+            if (mask) {
+                if (!(mask & (mask - 1))) { /* one child met: go down */
+                    ref = n->child[ctz4(mask)];
+                    continue;
+                }
+                sp = push_children_d(stack, sp, n, r4.oct, mask, t0);
+                ref = stack[--sp].ref;
+                continue;
+            }
+        }
+        while (sp > 0 && box4d_beyond(stack[sp - 1].t0, s->best))
+            sp--;
+        if (sp == 0)
+            break;
+        ref = stack[--sp].ref;
+    }
+}
+
 bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned skip_flags,
                  Hit *out, BvhCounts *counts)
 {
@@ -220,6 +285,8 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
             }
             near_try(&s, o, (uint32_t)i);
         }
+    } else if (b->n_nodes > 0 && b->n_nodes <= BVH_DOUBLE_NODES) {
+        near_tree_d(b, &s, tmin);
     } else if (b->n_nodes > 0) {
         Box4Ray r4;
         box4_ray(&r4, r->o, r->d, b->root_lo, b->root_hi, b->far_lo, b->far_hi);
@@ -298,6 +365,32 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     }
     if (b->n_nodes == 0)
         return false;
+    if (b->n_nodes <= BVH_DOUBLE_NODES) {
+        Box4RayD rd;
+        box4d_ray(&rd, r->o, r->d);
+        StackEntryD stack[BVH_STACK];
+        int sp = 0;
+        stack[sp++] = (StackEntryD){0, tmin};
+        while (sp > 0) {
+            uint32_t ref = stack[--sp].ref;
+            if (ref & BVH_LEAF) {
+                uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+                for (uint32_t i = first; i < end; i++) {
+                    const Object *o = b->objs[b->order[i]];
+                    if (!(o->flags & skip_flags) && visit(ctx, o))
+                        return true;
+                }
+                continue;
+            }
+            const BvhNode *n = &b->nodes[ref];
+            double t0[BVH_WIDTH];
+            counts->box_tests += n->n_child;
+            unsigned mask = box4d_hit(n, &rd, tmin, tmax, t0);
+            if (mask)
+                sp = push_children_d(stack, sp, n, rd.oct, mask, t0);
+        }
+        return false;
+    }
     Box4Ray r4;
     box4_ray(&r4, r->o, r->d, b->root_lo, b->root_hi, b->far_lo, b->far_hi);
     box4_segment(&r4, tmin, tmax);

@@ -10,7 +10,9 @@
 // passes near is allowed (false, reported with the share of rays).  The
 // traversal's second filter, box4_beyond (a stacked box is dropped when
 // its entry lies beyond the shortened segment's end), must never drop a
-// box that meets the shorter segment (dropped = 0).
+// box that meets the shorter segment (dropped = 0).  The double-precision
+// variant used for small trees (box4d_hit, box4d_beyond) is checked on the
+// same nodes, rays and segments, with the same conditions.
 //
 // Families: random boxes and rays; axis-parallel rays (signed zeros);
 // rays lying in a face plane and along an edge of a box; rays aimed at a
@@ -75,6 +77,8 @@ static bool exact_meets(const FBox &b, const double o[3], const double d[3], dou
 struct Stats {
     const char *name;
     long rays = 0, shifted = 0, met = 0, missed = 0, falsehit = 0, empty = 0, dropped = 0, beyond_checked = 0;
+    // The double-precision test of small trees (box4d_hit, box4d_beyond).
+    long d_missed = 0, d_falsehit = 0, d_empty = 0, d_dropped = 0;
 };
 
 static FBox rand_box(double c, double s)
@@ -136,8 +140,13 @@ static void check(Stats &st, const FBox *bx, int nb, const double o[3], const do
     box4_segment(&r, tmin, tmax);
     alignas(16) float t0[BVH_WIDTH];
     unsigned mask = box4_hit(&n, &r, t0);
+    Box4RayD rd;
+    box4d_ray(&rd, v3(o[0], o[1], o[2]), v3(d[0], d[1], d[2]));
+    double t0d[BVH_WIDTH];
+    unsigned maskd = box4d_hit(&n, &rd, tmin, tmax, t0d);
     st.rays++;
     st.empty += (mask >> nb) != 0;
+    st.d_empty += (maskd >> nb) != 0;
     for (int k = 0; k < nb; k++) {
         Q entry;
         bool ex = exact_meets(bx[k], o, d, tmin, tmax, &entry);
@@ -145,6 +154,16 @@ static void check(Stats &st, const FBox *bx, int nb, const double o[3], const do
         st.met += ex;
         st.missed += ex && !got;
         st.falsehit += got && !ex;
+        bool gotd = (maskd >> k) & 1;
+        st.d_missed += ex && !gotd;
+        st.d_falsehit += gotd && !ex;
+        if (ex && gotd) {
+            // box4d_beyond must keep it for any shorter segment that meets it.
+            double e = CGAL::to_double(entry);
+            double cut = e + std::fabs(e) * U(0, 1e-9) * (I(2) ? 1 : 0);
+            if (cut >= tmin && cut < tmax && exact_meets(bx[k], o, d, tmin, cut, nullptr))
+                st.d_dropped += box4d_beyond(t0d[k], cut);
+        }
         if (ex && got) {
             // A shorter segment that still meets the box: box4_beyond must
             // keep the entry computed for the longer one.
@@ -164,12 +183,15 @@ static void check(Stats &st, const FBox *bx, int nb, const double o[3], const do
 
 static void report(const Stats &st, bool &ok)
 {
-    bool pass = st.missed == 0 && st.empty == 0 && st.dropped == 0 && st.met > 0;
+    bool pass = st.missed == 0 && st.empty == 0 && st.dropped == 0 && st.met > 0 &&
+                st.d_missed == 0 && st.d_empty == 0 && st.d_dropped == 0;
     std::printf("exact_box4 %-17s rays %6ld moved %6ld met %7ld missed %ld false %6ld (%.3f%%) empty %ld "
                 "beyond %6ld dropped %ld %s\n",
                 st.name, st.rays, st.shifted, st.met, st.missed, st.falsehit,
                 st.rays ? 100.0 * st.falsehit / (4.0 * st.rays) : 0.0, st.empty,
                 st.beyond_checked, st.dropped, pass ? "ok" : "FAIL");
+    std::printf("exact_box4 %-17s double: missed %ld false %ld empty %ld dropped %ld\n", st.name,
+                st.d_missed, st.d_falsehit, st.d_empty, st.d_dropped);
     ok &= pass;
 }
 
