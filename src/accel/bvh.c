@@ -229,7 +229,7 @@ static void near_tree_d(const Bvh *b, Nearest *s, double tmin)
     uint32_t ref = 0; /* the root */
     for (;;) {
         if (ref & BVH_LEAF) {
-            uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+            uint32_t first = ref & BVH_LEAF_FIRST, end = bvh_leaf_end(ref);
             for (uint32_t i = first; i < end; i++)
                 near_try(s, b->objs[b->order[i]], b->order[i]);
         } else {
@@ -297,7 +297,7 @@ bool bvh_nearest(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
         uint32_t ref = 0; /* the root */
         for (;;) {
             if (ref & BVH_LEAF) {
-                uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+                uint32_t first = ref & BVH_LEAF_FIRST, end = bvh_leaf_end(ref);
                 double before = s.best;
                 for (uint32_t i = first; i < end; i++)
                     near_try(&s, b->objs[b->order[i]], b->order[i]);
@@ -374,7 +374,7 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
         while (sp > 0) {
             uint32_t ref = stack[--sp].ref;
             if (ref & BVH_LEAF) {
-                uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+                uint32_t first = ref & BVH_LEAF_FIRST, end = bvh_leaf_end(ref);
                 for (uint32_t i = first; i < end; i++) {
                     const Object *o = b->objs[b->order[i]];
                     if (!(o->flags & skip_flags) && visit(ctx, o))
@@ -400,7 +400,7 @@ bool bvh_segment(const Bvh *b, const Ray *r, double tmin, double tmax, unsigned 
     while (sp > 0) {
         uint32_t ref = stack[--sp].ref;
         if (ref & BVH_LEAF) {
-            uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+            uint32_t first = ref & BVH_LEAF_FIRST, end = bvh_leaf_end(ref);
             for (uint32_t i = first; i < end; i++) {
                 const Object *o = b->objs[b->order[i]];
                 if (!(o->flags & skip_flags) && visit(ctx, o))
@@ -670,7 +670,7 @@ bool bvh_shaft_list(const Bvh *b, const BvhShaft *s, unsigned skip_flags, BvhSha
             int slot = stack[sp].slot;
             if (slot >= 0) {
                 uint32_t ref = nd->child[slot];
-                uint32_t first = ref & BVH_LEAF_FIRST, end = first + 1 + (ref >> 28 & 7u);
+                uint32_t first = ref & BVH_LEAF_FIRST, end = bvh_leaf_end(ref);
                 BBox w = {v3(nd->box[0][slot], nd->box[2][slot], nd->box[4][slot]),
                           v3(nd->box[1][slot], nd->box[3][slot], nd->box[5][slot])};
                 for (uint32_t i = first; i < end; i++) {

@@ -32,7 +32,8 @@
  * unused slot has the empty box (lo +inf, hi -inf), which no ray meets.
  * child[k] is an inner node's index, or (BVH_LEAF set) a leaf: prims
  * order[first, first + count) with first = child & BVH_LEAF_FIRST and
- * count = 1 + (child >> 28 & 7).
+ * count = 1 + (child >> BVH_LEAF_COUNT_SHIFT & 7) (bvh_leaf_ref,
+ * bvh_leaf_end).
  *
  * The node is the collapse of up to three splits of the binary SAH tree
  * (bvh_build.c), and its children are visited in that tree's order: at
@@ -53,6 +54,19 @@ typedef struct BvhNode {
 /* Most bounded objects a tree can index (28 bits of a leaf's first prim;
  * 2^28 objects would take some 40 GB of scene). */
 #define BVH_MAX_PRIMS ((int)BVH_LEAF_FIRST)
+/* A leaf reference's count - 1 sits in the 3 bits above its first prim. */
+#define BVH_LEAF_COUNT_SHIFT 28
+
+/* The leaf reference of prims order[first, first + count), 1 <= count <= 8. */
+static inline uint32_t bvh_leaf_ref(uint32_t first, uint32_t count)
+{
+    return BVH_LEAF | (count - 1) << BVH_LEAF_COUNT_SHIFT | first;
+}
+/* One past the last prim of leaf reference ref (its first: ref & BVH_LEAF_FIRST). */
+static inline uint32_t bvh_leaf_end(uint32_t ref)
+{
+    return (ref & BVH_LEAF_FIRST) + 1 + (ref >> BVH_LEAF_COUNT_SHIFT & 7u);
+}
 
 /* Leaves hold no object pointers: a leaf's prims are order[first ..
  * first + count), scene indices into objs (4 bytes a primitive instead of

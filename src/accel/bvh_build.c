@@ -618,7 +618,7 @@ static void build_node4(Build *bd, uint32_t node, const Part *start)
                 kid_node[k] = c++;
                 nd->child[k] = kid_node[k];
             } else {
-                nd->child[k] = BVH_LEAF | (p[k].hi - p[k].lo - 1) << 28 | p[k].lo;
+                nd->child[k] = bvh_leaf_ref((uint32_t)p[k].lo, (uint32_t)(p[k].hi - p[k].lo));
             }
             sh.e[p[k].shape].slot = k;
         } else {
